@@ -14,6 +14,16 @@ option(TDK_NATIVE "Add -march=native (benchmarks only; the default build is port
 
 include(cmake/TdkWarnings.cmake)
 
+# A compiler cache where one is installed (developer machines; CI's fresh machine has none, so
+# this changes nothing there). Worktrees share hits when ccache's base_dir covers them.
+option(TDK_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
+if(TDK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(TDK_CCACHE_PROGRAM ccache)
+  if(TDK_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${TDK_CCACHE_PROGRAM})
+  endif()
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
