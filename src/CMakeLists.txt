@@ -1,16 +1,92 @@
-# libtdk: one library, sources by subject (engines: core kinematics gears optim dem doe plot io report;
-# mechanisms: cam tray planetary feeding; app: the capability registry). Each module folder is globbed,
-# so adding a file never touches a shared list.
-file(GLOB_RECURSE TDK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(tdk ${TDK_SOURCES})
+# libtdk: one library, built from one object target per module (src/<module>/, globbed, so adding
+# a file never touches a list and a new module is one tdk_module() line).
+#
+# Each module names the modules it may use. The names are enforced at configure time: a source or
+# public header of a module that includes "tdk/<other>/..." of a module it does not name stops the
+# configure with the file, the include and the allowed list (an engine can never include a
+# mechanism, nor a mechanism another mechanism, even by accident). The dependencies are transitive:
+# a module may use whatever the modules it names may use.
+#
+# Engines: core kinematics gears optim dem doe plot io report. Shared data: tray. Mechanisms: cam
+# planetary feeding (pot, thin later). app: the capability registry, on top of everything.
+set(TDK_THIRD_PARTY Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus Boost::boost
+    NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads)
+set(TDK_MODULES "")
+
+function(tdk_module name)
+  # The allowed set: the named modules and everything they may use.
+  set(allowed ${name})
+  foreach(dep ${ARGN})
+    get_property(dep_allowed GLOBAL PROPERTY TDK_ALLOWED_${dep})
+    if(NOT dep_allowed)
+      message(FATAL_ERROR "tdk_module(${name}): '${dep}' is not declared above it")
+    endif()
+    list(APPEND allowed ${dep_allowed})
+  endforeach()
+  list(REMOVE_DUPLICATES allowed)
+  set_property(GLOBAL PROPERTY TDK_ALLOWED_${name} ${allowed})
+
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  file(GLOB_RECURSE hdrs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.hpp
+       ${PROJECT_SOURCE_DIR}/include/tdk/${name}/*.hpp)
+  foreach(f ${srcs} ${hdrs})
+    file(STRINGS ${f} includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"tdk/[a-z_]+/")
+    foreach(inc ${includes})
+      string(REGEX REPLACE ".*\"tdk/([a-z_]+)/.*" "\\1" used "${inc}")
+      if(NOT used IN_LIST allowed)
+        file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${f})
+        message(FATAL_ERROR "${rel}: module '${name}' includes tdk/${used}/, but may use only: ${allowed}")
+      endif()
+    endforeach()
+  endforeach()
+
+  if(srcs)
+    add_library(tdk_${name} OBJECT ${srcs})
+    target_include_directories(tdk_${name} PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated
+                                                   ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(tdk_${name} PRIVATE ${TDK_THIRD_PARTY} tdk::options)
+    target_compile_definitions(tdk_${name} PRIVATE TDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    set_property(GLOBAL APPEND PROPERTY TDK_OBJECT_TARGETS tdk_${name})
+  endif()
+endfunction()
+
+# Engines.
+tdk_module(core)
+tdk_module(kinematics core)
+tdk_module(optim core)
+tdk_module(gears core)
+tdk_module(io core)
+tdk_module(plot core)
+tdk_module(report core)
+tdk_module(doe core io optim plot)
+tdk_module(dem core io)
+# Shared data.
+tdk_module(tray core io)
+# Mechanisms.
+tdk_module(cam core io kinematics tray)
+tdk_module(planetary core gears kinematics optim)
+tdk_module(feeding core io kinematics)
+# The registry and the command line's glue.
+tdk_module(app core kinematics optim gears io plot report doe dem tray cam planetary feeding)
+
+# Every folder under src/ is a module declared above.
+file(GLOB dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(d ${dirs})
+  get_property(known GLOBAL PROPERTY TDK_ALLOWED_${d})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${d} AND NOT known)
+    message(FATAL_ERROR "src/${d}/ is not declared with tdk_module() in src/CMakeLists.txt")
+  endif()
+endforeach()
+
+get_property(TDK_OBJECT_TARGETS GLOBAL PROPERTY TDK_OBJECT_TARGETS)
+set(TDK_OBJECTS "")
+foreach(t ${TDK_OBJECT_TARGETS})
+  list(APPEND TDK_OBJECTS $<TARGET_OBJECTS:${t}>)
+endforeach()
+add_library(tdk ${TDK_OBJECTS})
 add_library(tdk::tdk ALIAS tdk)
-target_include_directories(tdk
-  PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tdk
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus Boost::boost
-         NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads
-  PRIVATE tdk::options)
+target_include_directories(tdk PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(tdk PUBLIC ${TDK_THIRD_PARTY} PRIVATE tdk::options)
 target_compile_definitions(tdk PUBLIC TDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The DEM force kernel: no errno from sqrt and no FP traps assumed (so its batched loop, whose
 # branches are selects, vectorises; every operation stays IEEE-exact, results unchanged)

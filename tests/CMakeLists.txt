@@ -8,6 +8,8 @@ foreach(mod ${TDK_TEST_MODULES})
     if(TESTS_${mod})
       add_executable(tdk_${mod}_tests ${TESTS_${mod}})
       target_link_libraries(tdk_${mod}_tests PRIVATE tdk::tdk GTest::gtest_main GTest::gmock tdk::options)
+      # tests/common: the shared fixtures (CLI runner, study headers), as "common/....hpp".
+      target_include_directories(tdk_${mod}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
       target_compile_definitions(tdk_${mod}_tests PRIVATE
         TDK_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${mod}/testdata"
         TDK_CLI_PATH="$<TARGET_FILE:tdk_cli>")
@@ -24,3 +26,9 @@ foreach(mod ${TDK_TEST_MODULES})
     endif()
   endif()
 endforeach()
+
+# `cmake --install` into a temporary prefix, then the installed tdk, man page and completions.
+add_test(NAME install_into_prefix
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install_test_prefix
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
+set_tests_properties(install_into_prefix PROPERTIES LABELS app)

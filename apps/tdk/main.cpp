@@ -73,18 +73,36 @@ tdk::ProgressFn make_progress(const std::string& mode, bool quiet) {
   };
 }
 
+// The global flags, bound by name to `g` (their names and help are the library's global_flags()).
 void add_globals(CLI::App& app, Globals& g) {
-  app.add_option("-o,--out", g.out, "Output folder (default out/<study>)");
-  app.add_flag("--json", g.json, "Print results as one JSON document on stdout");
-  app.add_option("--seed", g.seed, "Seed of every random stream (default 1)");
-  app.add_option("-j,--threads", g.threads, "Worker threads (results identical at any count)")->check(CLI::Range(1, 1024));
-  app.add_flag("-q,--quiet", g.quiet, "No logs or progress on stderr");
-  app.add_flag("-v,--verbose", g.verbose, "More logs on stderr");
-  app.add_option("--progress", g.progress, "Progress on stderr: auto (bar on a terminal), json, none")
-      ->check(CLI::IsMember({"auto", "json", "none"}));
-  app.add_flag("--png", g.png, "Also write a PNG beside every SVG (needs rsvg-convert)");
-  app.add_flag("--bom", g.bom, "Write CSV with a UTF-8 byte-order mark (Excel and Chinese headers)");
-  app.add_option("--set", g.sets, "Override any study key: --set section.key=value (repeatable)");
+  for (const auto& f : tdk::app::global_flags()) {
+    if (f.name == "help") continue;  // CLI11's own
+    const std::string names = (f.short_name.empty() ? "" : "-" + f.short_name + ",") + "--" + f.name;
+    CLI::Option* o = nullptr;
+    if (f.name == "out") o = app.add_option(names, g.out, f.help);
+    else if (f.name == "json") o = app.add_flag(names, g.json, f.help);
+    else if (f.name == "seed") o = app.add_option(names, g.seed, f.help);
+    else if (f.name == "threads") o = app.add_option(names, g.threads, f.help)->check(CLI::Range(1, 1024));
+    else if (f.name == "quiet") o = app.add_flag(names, g.quiet, f.help);
+    else if (f.name == "verbose") o = app.add_flag(names, g.verbose, f.help);
+    else if (f.name == "progress") o = app.add_option(names, g.progress, f.help)->check(CLI::IsMember({"auto", "json", "none"}));
+    else if (f.name == "png") o = app.add_flag(names, g.png, f.help);
+    else if (f.name == "bom") o = app.add_flag(names, g.bom, f.help);
+    else if (f.name == "set") o = app.add_option(names, g.sets, f.help);
+    if (o && !f.value_name.empty()) o->type_name(f.value_name);
+  }
+}
+
+// `tdk --help`: every noun with one line (CLI11 lists them), then the global flags.
+std::string root_footer() {
+  std::string s = "\nGlobal flags (every verb takes them):\n";
+  for (const auto& f : tdk::app::global_flags()) {
+    std::string names = (f.short_name.empty() ? "    " : "-" + f.short_name + ", ") + "--" + f.name;
+    if (!f.value_name.empty()) names += " " + f.value_name;
+    s += fmt::format("  {:<24} {}\n", names, f.help);
+  }
+  s += "\ntdk <noun> --help lists a noun's verbs; tdk <noun> <verb> --help its flags.";
+  return s;
 }
 
 }  // namespace
@@ -98,17 +116,19 @@ int main(int argc, char** argv) {
                            tdk::kVersion)};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(tdk::kVersion) + " (" + tdk::kGitRevision + ")");
+  app.footer(root_footer());
   Globals g;
 
   // What the chosen verb needs, filled by CLI11 callbacks.
   struct Chosen {
     std::string cap, verb;
     std::string study;
-    std::map<std::string, std::string> values;  // flag name -> value
+    std::map<std::string, std::string> values;  // value flags: name -> value as typed
+    std::map<const tdk::app::Flag*, std::pair<bool*, CLI::Option*>> switches;  // switch flags of every verb
     const tdk::app::Verb* spec = nullptr;
   } chosen;
   std::vector<std::unique_ptr<std::string>> storage;
-  std::vector<std::unique_ptr<bool>> switches;
+  std::vector<std::unique_ptr<bool>> switch_values;
 
   for (const auto& cap : tdk::app::registry()) {
     CLI::App* noun = app.add_subcommand(cap.name, cap.help);
@@ -118,12 +138,11 @@ int main(int argc, char** argv) {
       add_globals(*v, g);
       if (verb.takes_study) v->add_option("study", chosen.study, "Study file (TOML)");
       for (const auto& f : verb.flags) {
-        if (f.is_switch) {
-          switches.push_back(std::make_unique<bool>(false));
-          bool* b = switches.back().get();
-          v->add_flag("--" + f.name, *b, f.help)->each([&chosen, name = f.name](const std::string&) {
-            chosen.values[name] = "true";
-          });
+        if (f.kind == tdk::app::Flag::Kind::kSwitch) {
+          // `--coded` alone is true; `--coded=false` is false. A switch never takes the next word.
+          switch_values.push_back(std::make_unique<bool>(false));
+          bool* b = switch_values.back().get();
+          chosen.switches[&f] = {b, v->add_flag("--" + f.name, *b, f.help)};
         } else {
           storage.push_back(std::make_unique<std::string>());
           v->add_option("--" + f.name, *storage.back(), f.help)
@@ -147,6 +166,25 @@ int main(int argc, char** argv) {
   bool run_demo = false;
   demo->callback([&] { run_demo = true; });
 
+  // The man page and the completions (written at build time, installed by cmake --install).
+  if (argc == 2 && std::string(argv[1]) == "--man") {
+    std::cout << tdk::app::man_page();
+    return 0;
+  }
+  if (argc == 3 && std::string(argv[1]) == "--completion") {
+    const std::string shell = argv[2];
+    if (shell != "bash" && shell != "zsh") {
+      std::fprintf(stderr, "tdk: --completion takes bash or zsh\n");
+      return 2;
+    }
+    std::cout << (shell == "bash" ? tdk::app::bash_completion() : tdk::app::zsh_completion());
+    return 0;
+  }
+  // Unknown nouns, verbs and flags: a did-you-mean and the list, before CLI11's own messages.
+  if (const auto problem = tdk::app::check_command_line(std::vector<std::string>(argv + 1, argv + argc))) {
+    std::fprintf(stderr, "tdk: %s\n", problem->c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -177,10 +215,15 @@ int main(int argc, char** argv) {
     } else {
       if (!chosen.study.empty()) inv.study = chosen.study;
       for (const auto& f : chosen.spec->flags) {
-        auto it = chosen.values.find(f.name);
-        if (it == chosen.values.end()) continue;
-        if (f.study_key) inv.overrides.emplace_back(f.key.empty() ? f.name : f.key, it->second);
-        else inv.options[f.name] = it->second;
+        std::string value;
+        if (auto sw = chosen.switches.find(&f); sw != chosen.switches.end()) {
+          if (sw->second.second->count() == 0) continue;
+          value = *sw->second.first ? "true" : "false";
+        } else if (auto it = chosen.values.find(f.name); it != chosen.values.end()) value = it->second;
+        else continue;
+        if (f.kind == tdk::app::Flag::Kind::kList) value = tdk::app::list_value_to_toml(value);
+        if (!f.key.empty()) inv.overrides.emplace_back(f.key, value);
+        else inv.options[f.name] = value;
       }
       for (const auto& s : g.sets) {
         const auto eq = s.find('=');
@@ -190,8 +233,10 @@ int main(int argc, char** argv) {
         }
         inv.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
       }
-      const std::string stem = inv.study ? inv.study->stem().string() : chosen.cap + "_" + chosen.verb;
-      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem : std::filesystem::path(g.out);
+      // Default out/<study>/<noun>-<verb>/: two verbs on one study never overwrite each other's files.
+      const std::string stem = inv.study ? inv.study->stem().string() : chosen.cap;
+      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / (chosen.cap + "-" + chosen.verb)
+                                  : std::filesystem::path(g.out);
       r = tdk::app::run_verb(chosen.cap, chosen.verb, inv);
     }
     close_bar();

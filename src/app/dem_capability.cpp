@@ -552,13 +552,13 @@ Capability make_dem_capability() {
   c.help = "Discrete element simulation of spheres (Hertz–Mindlin, rolling friction, plane walls)";
   c.report_title = "Discrete element engine";
   c.verbs.push_back(Verb{"run", "Run a DEM study: VTP/PVD frames, time series, checkpoints",
-                         {FlagSpec{"restart", "Continue from a checkpoint file written by an earlier run", "", false, false, "FILE"},
-                          FlagSpec{"duration_s", "Simulated time (s)", "dem.duration_s"}},
+                         {option_flag("restart", "Continue from a checkpoint file written by an earlier run", "FILE"),
+                          key_flag("dem.duration_s", "Simulated time (s)")},
                          run_dem});
   c.verbs.push_back(Verb{"bench", "Time the peer benchmark (20,000 settled spheres) and print particle-steps/s",
-                         {FlagSpec{"steps", "Time steps to time (default 20000)", "", false, false, "N"},
-                          FlagSpec{"bed", "Bed CSV (default ../shared/bench/settled_bed_20k.csv)", "", false, false, "FILE"},
-                          FlagSpec{"tile", "Lay N x N copies of the bed side by side (N = 7: 980,000 spheres)", "", false, false, "N"}},
+                         {option_flag("steps", "Time steps to time (default 20000)", "N"),
+                          option_flag("bed", "Bed CSV (default ../shared/bench/settled_bed_20k.csv)", "FILE"),
+                          option_flag("tile", "Lay N x N copies of the bed side by side (N = 7: 980,000 spheres)", "N")},
                          bench_dem, false});
   // --quick: the first 0.1 s of the 0.6 s settling run.
   c.demo = {DemoStudy{"run", "dem_settle.toml", "dem_settle", {{"dem.duration_s", "0.1"}}},

@@ -1,38 +1,37 @@
 // The `doe` capability: `tdk doe plan` (a design as a run sheet) and `tdk doe analyze` (range
 // analysis, response-surface regression, desirability optimisation).
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
-#include "doe_study.hpp"
+#include "tdk/doe/study.hpp"
 #include "tdk/io/output.hpp"
 
 namespace tdk::app {
 
 namespace doe_detail {
-VerbResult run_analyze(const Invocation& inv);
+VerbResult run_analyze(VerbContext& ctx);
 }
 
 namespace {
 
 using nlohmann::json;
 
-VerbResult run_plan(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
+VerbResult run_plan(VerbContext& ctx) {
+  const Invocation& inv = ctx.inv;
+  io::Study& st = ctx.study;
   io::Section root = st.root();
   std::vector<std::string> allowed = doe::orthogonal_array_names();
   for (const char* d : {"factorial", "fractional", "box_behnken", "ccd"}) allowed.emplace_back(d);
   const std::string kind = root.choice("design", allowed);
-  const auto factors = doe_detail::name_list(root, "factors", std::nullopt);
+  const auto factors = doe::name_list(root, "factors", std::nullopt);
   const std::size_t k = factors.size();
-  const auto units = doe_detail::name_list(root, "units", std::vector<std::string>(k, ""));
-  const auto responses = doe_detail::name_list(root, "responses", std::vector<std::string>{"response"});
+  const auto units = doe::name_list(root, "units", std::vector<std::string>(k, ""));
+  const auto responses = doe::name_list(root, "responses", std::vector<std::string>{"response"});
   const auto low = root.numbers("low", std::vector<double>(k, -1.0), {}, k, k);
   const auto high = root.numbers("high", std::vector<double>(k, 1.0), {}, k, k);
-  const auto generators = doe_detail::name_list(root, "generators", std::vector<std::string>{});
+  const auto generators = doe::name_list(root, "generators", std::vector<std::string>{});
   const int centre = static_cast<int>(root.integer("centre_points", -1, -1, 1000));
   const std::string ccd_type = root.choice("ccd_type", {"circumscribed", "inscribed", "face_centred"}, "circumscribed");
   const double alpha = root.number("alpha", 0.0, io::Bounds::non_negative());
@@ -88,70 +87,57 @@ VerbResult run_plan(const Invocation& inv) {
   r.section.paragraph(r.text);
   for (const auto& n : d.notes) r.section.note(n);
   r.section.table(sheet, "run sheet (run order)");
-  if (inv.write_files) {
-    io::OutputDir out(inv.out_dir, {.bom = inv.bom});
-    out.write_csv("run_sheet.csv", sheet);
-    r.files = out.files();
-  }
-  write_standard_files(inv, "doe plan", st, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  ctx.out.csv("run_sheet.csv", sheet);
   return r;
-}
-
-FlagSpec flag(std::string name, std::string help, std::string value_name = "VALUE", bool study_key = true) {
-  FlagSpec f;
-  f.name = std::move(name);
-  f.help = std::move(help);
-  f.study_key = study_key;
-  f.value_name = std::move(value_name);
-  return f;
 }
 
 }  // namespace
 
 Capability make_doe_capability() {
   Capability c;
-  // Verb{name, help, flags, run}
   c.name = "doe";
   c.help = "Design and analysis of experiments: orthogonal arrays, factorials, Box-Behnken, central composite; "
            "range analysis, response-surface regression, desirability optimisation";
-  c.report_title = "Experiments: seed 001 L9 range analysis and seed 003 Box-Behnken response surface";
+  c.report_title = "Experiments: the L9 range analysis of the cam end-effector paper (Cui et al. 2022) and the Box-Behnken response surface of the feeding-device paper (Hu et al. 2022)";
   c.verbs.push_back(Verb{
-      "plan",
-      "Write a design as a run sheet (standard order, randomised run order, coded and actual levels)",
-      {flag("design", "L4 L8 L9 L12 L16 L16_4 L18 L25 L27 | factorial | fractional | box_behnken | ccd"),
-       flag("factors", "factor names, comma separated (A,B,C)"),
-       flag("units", "unit of each factor's actual values, comma separated"),
-       flag("low", "actual value of each factor at coded -1 (TOML array: [5,45,80])"),
-       flag("high", "actual value of each factor at coded +1"),
-       flag("generators", "fractional factorial generators, e.g. D=ABC,E=-ABD"),
-       flag("centre_points", "centre points (Box-Behnken default 3/3/6/6/6 for 3..7 factors; CCD default 6)"),
-       flag("ccd_type", "circumscribed | inscribed | face_centred"),
-       flag("alpha", "CCD axial distance in coded units (0: rotatable, (2^k)^(1/4))"),
-       flag("responses", "response column names (left empty on the sheet)"),
-       flag("randomize", "randomise the run order with --seed (true|false)")},
-      run_plan});
+      .name = "plan",
+      .help = "Write a design as a run sheet (standard order, randomised run order, coded and actual levels)",
+      .flags = {key_flag("design", "L4 L8 L9 L12 L16 L16_4 L18 L25 L27 | factorial | fractional | box_behnken | ccd"),
+                list_flag("factors", "factor names (A,B,C)"),
+                list_flag("units", "unit of each factor's actual values (mm,mm,deg)"),
+                list_flag("low", "actual value of each factor at coded -1 (5,45,80)"),
+                list_flag("high", "actual value of each factor at coded +1"),
+                list_flag("generators", "fractional factorial generators, e.g. D=ABC,E=-ABD"),
+                key_flag("centre_points", "centre points (Box-Behnken default 3/3/6/6/6 for 3..7 factors; CCD default 6)"),
+                key_flag("ccd_type", "circumscribed | inscribed | face_centred"),
+                key_flag("alpha", "CCD axial distance in coded units (0: rotatable, (2^k)^(1/4))"),
+                list_flag("responses", "response column names (left empty on the sheet)"),
+                switch_flag("randomize", "randomise the run order with --seed (default; --randomize=false keeps "
+                                         "the standard order)")},
+      .body = run_plan});
   c.verbs.push_back(Verb{
-      "analyze",
-      "Analyse a filled-in run sheet or any CSV: range analysis (orthogonal arrays) or response-surface regression, "
-      "ANOVA, fit statistics, desirability optimisation",
-      {flag("method", "regression | range"),
-       flag("data", "CSV with factor and response columns", "CSV"),
-       flag("factors", "factor column names, comma separated"),
-       flag("names", "names used in term names (default: the column names)"),
-       flag("units", "units of the factors' actual values"),
-       flag("responses", "response column names, comma separated"),
-       flag("coded", "the factor columns hold coded values (-1..1); else give low/high (true|false)"),
-       flag("low", "actual value of each factor at coded -1 (TOML array)"),
-       flag("high", "actual value of each factor at coded +1 (TOML array)"),
-       flag("design", "check the data's levels against a design: L9.., box_behnken, factorial, face_centred"),
-       flag("model", "linear | 2fi | quadratic"),
-       flag("ss", "partial (Type III, default) | sequential (Type I)"),
-       flag("alpha", "significance level of intervals (default 0.05)"),
-       flag("pool", "range method: factors pooled into the error of the OA ANOVA"),
-       flag("goal", "optimise: RESPONSE=max|min|target|in_range|none, comma separated; bounds with "
-                "--set optimize.RESPONSE.lower=.. / upper=.. / target=.. / weight=.. / importance=..",
-            "GOALS", false)},
-      doe_detail::run_analyze});
+      .name = "analyze",
+      .help = "Analyse a filled-in run sheet or any CSV: range analysis (orthogonal arrays) or response-surface "
+              "regression, ANOVA, fit statistics, desirability optimisation",
+      .flags = {key_flag("method", "regression | range"),
+                key_flag("data", "CSV with factor and response columns"),
+                list_flag("factors", "factor column names"),
+                list_flag("names", "names used in term names (default: the column names)"),
+                list_flag("units", "units of the factors' actual values"),
+                list_flag("responses", "response column names"),
+                switch_flag("coded", "the factor columns hold coded values (-1..1); else give low/high"),
+                list_flag("low", "actual value of each factor at coded -1"),
+                list_flag("high", "actual value of each factor at coded +1"),
+                key_flag("design", "check the data's levels against a design: L9.., box_behnken, factorial, face_centred"),
+                key_flag("model", "linear | 2fi | quadratic"),
+                key_flag("ss", "partial (Type III, default) | sequential (Type I)"),
+                key_flag("alpha", "significance level of intervals (default 0.05)"),
+                list_flag("pool", "range method: factors pooled into the error of the OA ANOVA"),
+                option_flag("goal",
+                            "optimise: RESPONSE=max|min|target|in_range|none, comma separated; bounds with "
+                            "--set optimize.RESPONSE.lower=.. / upper=.. / target=.. / weight=.. / importance=..",
+                            "GOALS")},
+      .body = doe_detail::run_analyze});
   c.demo = {{"analyze", "seed001_l9_range.toml", "seed001_l9_range"}, {"analyze", "seed003_bbd.toml", "seed003_bbd"}};
   return c;
 }

@@ -4,9 +4,17 @@
 #include <utility>
 #include <vector>
 
-#include "doe_study.hpp"
+#include "tdk/doe/study.hpp"
 
 namespace tdk::app::doe_detail {
+
+using doe::AnalyzeSpec;
+using doe::Data;
+using doe::make_audit;
+using doe::name_list;
+using doe::num;
+using doe::parse_analyze;
+using doe::read_data;
 
 /// Main-effect plot of a range analysis: level mean k_i against level, one line per factor.
 std::string main_effects_svg(const doe::RangeResult& r, const std::string& title, const std::string& ylabel);

@@ -61,9 +61,9 @@ FeedSpec parse(io::Section root, bool for_simulation) {
   return s;
 }
 
-std::vector<FlagSpec> common_flags() {
+std::vector<Flag> common_flags() {
   auto f = [](const char* name, const char* section, const char* help) {
-    return FlagSpec{name, help, std::string(section) + "." + name, true, false, "VALUE"};
+    return key_flag(std::string(section) + "." + name, help);
   };
   return {f("frame_bottom_height_mm", "device", "frame bottom height d, mm"),
           f("rod_height_mm", "device", "upper guide-rod height L_s, mm"),

@@ -19,7 +19,7 @@ namespace tdk::app::feed {
 feeding::FeedSpec parse(io::Section root, bool for_simulation);
 
 /// Flags shared by the verbs (each overrides the study key of the same name).
-std::vector<FlagSpec> common_flags();
+std::vector<Flag> common_flags();
 
 /// Simulation result as JSON (rates as percent, counts by failure mode).
 nlohmann::json sim_json(const feeding::SimResult& r);

@@ -1,11 +1,10 @@
 // `tdk needle`: the seedling-picking finger of seed 001 against tray cells (eq. 6–10).
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
-#include "seed001_parse.hpp"
+#include "tdk/tray/study.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/io/output.hpp"
 
@@ -28,10 +27,10 @@ struct NeedleStudy {
 NeedleStudy parse_needle_study(io::Study& st, bool family) {
   NeedleStudy n;
   io::Section root = st.root();
-  n.user = seed001::parse_user_trays(root);
-  n.finger = seed001::parse_finger(root.section("finger"));
+  n.user = tray::parse_user_trays(root);
+  n.finger = tray::parse_finger(root.section("finger"));
   io::Section s = root.section("needle");
-  n.options = seed001::parse_needle_options(s);
+  n.options = tray::parse_needle_options(s);
   if (family) {
     s.accept("trays");  // `fit` takes every tray with cell geometry; a check's list is not an error here
     for (const auto& t : n.user)
@@ -40,7 +39,7 @@ NeedleStudy parse_needle_study(io::Study& st, bool family) {
       if (t.has_cell_geometry()) n.trays.push_back(&t);
   } else {
     for (const auto& name : s.strings("trays", std::vector<std::string>{"seed001_72", "seed001_128"})) {
-      const tray::Tray* t = seed001::resolve_tray(s, "trays", name, n.user);
+      const tray::Tray* t = tray::resolve_tray(s, "trays", name, n.user);
       if (t && !t->has_cell_geometry()) {
         s.problem("trays", fmt::format("tray '{}' has no cell top, bottom and depth", name),
                   "add a [[tray]] with cell_top_mm, cell_bottom_mm and depth_mm (measured)");
@@ -52,9 +51,8 @@ NeedleStudy parse_needle_study(io::Study& st, bool family) {
   return n;
 }
 
-VerbResult needle_verb(const Invocation& inv, bool family) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
+VerbResult needle_verb(VerbContext& ctx, bool family) {
+  io::Study& st = ctx.study;
   NeedleStudy n = parse_needle_study(st, family);
   st.finish();
   // Re-point at the study's own trays (the vector was moved into `n`): find by name.
@@ -114,39 +112,39 @@ VerbResult needle_verb(const Invocation& inv, bool family) {
     out.text += fmt::format("fits {} of {} trays", fitting, fits.size());
   } else {
     for (const auto& f : fits) out.text += f.tray + ":\n" + f.checks.to_text();
-    out.text += fmt::format("{} of {} constraints met", all.checks.size() - all.failures(), all.checks.size());
+    out.text += all.brief("constraints");
   }
   out.section = report::Section(family ? "needle_fit" : "needle_check",
                                 family ? "Which trays the finger fits" : "Finger and needles against the cells");
   out.section.table(fit, "Fit per tray (θ, β range from the horizontal, eq. 9 and 10 bounds)", 5);
   if (!family) out.section.checks(all, "Constraints of eq. (6)–(10), each with its margin");
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("constraints.csv", t);
-    o.write_csv("fit.csv", fit);
-    out.files = o.files();
-  }
-  out.exit_code = all.all_pass() ? 0 : 3;
-  write_standard_files(inv, family ? "needle fit" : "needle check", st, out,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  ctx.out.csv("constraints.csv", t);
+  ctx.out.csv("fit.csv", fit);
+  out.outcome = all.all_pass() ? Outcome::kOk : Outcome::kFailsRequirements;
   return out;
 }
 
-VerbResult needle_audit(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
-  parse_needle_study(st, false);  // a study given is checked like any other; the audit is of the seed's design
+// The audit of the study's finger on the study's two trays (needle.trays; the paper's 72- and
+// 128-cell trays by default).
+VerbResult needle_audit(VerbContext& ctx) {
+  io::Study& st = ctx.study;
+  NeedleStudy n = parse_needle_study(st, false);
+  if (n.trays.size() != 2)
+    st.root().section("needle").problem(
+        "trays", fmt::format("the audit compares two trays (the paper's 72- and 128-cell), {} given", n.trays.size()),
+        "needle.trays = [\"seed001_72\", \"seed001_128\"]");
   st.finish();
-  const Audit a = tray::seed001_needle_audit();
-  return audit_result(inv, st, "needle audit", "needle_audit", "Audit of seed 001 §2.2 (finger and needles)", a, t0);
+  const Audit a = tray::seed001_needle_audit(n.finger, tray::find_tray(n.trays[0]->name, n.user),
+                                             tray::find_tray(n.trays[1]->name, n.user));
+  return audit_result(ctx, "needle audit", "needle_audit", "Audit of the cam end-effector paper (Cui et al. 2022), §2.2: finger and needles", a);
 }
 
-std::vector<FlagSpec> needle_flags() {
-  return {{"entry_angle_deg", "Entry angle of the needles (deg)", "finger.entry_angle_deg"},
-          {"entry_angle_from", "Convention of the entry angle: horizontal, vertical or wall", "finger.entry_angle_from"},
-          {"included_angle_deg", "Included angle α of the needles (deg)", "finger.included_angle_deg"},
-          {"needle_length_mm", "Needle length l (mm)", "finger.needle_length_mm"},
-          {"ridge", "Ridge angle: computed (eq. 7) or measured", "needle.ridge"}};
+std::vector<Flag> needle_flags() {
+  return {key_flag("finger.entry_angle_deg", "Entry angle of the needles (deg)"),
+          key_flag("finger.entry_angle_from", "Convention of the entry angle: horizontal, vertical or wall"),
+          key_flag("finger.included_angle_deg", "Included angle α of the needles (deg)"),
+          key_flag("finger.needle_length_mm", "Needle length l (mm)"),
+          key_flag("needle.ridge", "Ridge angle: computed (eq. 7) or measured")};
 }
 
 }  // namespace
@@ -154,14 +152,21 @@ std::vector<FlagSpec> needle_flags() {
 Capability make_needle_capability() {
   Capability c;
   c.name = "needle";
-  c.help = "Seedling-picking finger of seed 001 against tray cells: eq. (6)-(10) with margins";
-  c.report_title = "Seed 001: the picking finger and its needles";
+  c.help = "Seedling-picking finger of the cam end-effector paper (Cui et al. 2022) against tray cells: eq. (6)-(10) with margins";
+  c.report_title = "The cam end-effector paper (Cui et al. 2022): the picking finger and its needles";
   c.verbs = {
-      {"check", "Every constraint of eq. (6)-(10) for the finger on the listed trays, with margins", needle_flags(),
-       [](const Invocation& i) { return needle_verb(i, false); }},
-      {"fit", "Which trays (every tray with cell geometry) the finger fits", needle_flags(),
-       [](const Invocation& i) { return needle_verb(i, true); }},
-      {"audit", "The paper's §2.2 figures next to tdk's, with the difference and the reason", {}, needle_audit},
+      {.name = "check",
+       .help = "Every constraint of eq. (6)-(10) for the finger on the listed trays, with margins",
+       .flags = needle_flags(),
+       .body = [](VerbContext& x) { return needle_verb(x, false); }},
+      {.name = "fit",
+       .help = "Which trays (every tray with cell geometry) the finger fits",
+       .flags = needle_flags(),
+       .body = [](VerbContext& x) { return needle_verb(x, true); }},
+      {.name = "audit",
+       .help = "The paper's §2.2 figures next to tdk's, with the difference and the reason",
+       .flags = needle_flags(),
+       .body = needle_audit},
   };
   c.demo = {{"check", "seed001_needle.toml", "seed001_needle"},
             {"fit", "seed001_needle.toml", "seed001_needle_fit"},

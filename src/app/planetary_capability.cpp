@@ -426,21 +426,6 @@ VerbResult run_simulate(const Invocation& inv) {
   return run_buildable(spec, st, inv, t0, spec.has_design);
 }
 
-FlagSpec flag(std::string name, std::string help, std::string key = {}, bool study_key = true) {
-  FlagSpec f;
-  f.name = std::move(name);
-  f.help = std::move(help);
-  f.key = std::move(key);
-  f.study_key = study_key;
-  return f;
-}
-
-FlagSpec switch_flag(std::string name, std::string help, std::string key) {
-  FlagSpec f = flag(std::move(name), std::move(help), std::move(key));
-  f.is_switch = true;
-  return f;
-}
-
 }  // namespace
 
 Capability make_planetary_capability() {
@@ -449,22 +434,21 @@ Capability make_planetary_capability() {
   c.help = "Noncircular-gear planetary planting mechanism (seed 002): key poses -> 2R synthesis, buildable gear train, "
            "simulation, Table 4 metrics";
   c.report_title = "Seed 002: the noncircular-gear planetary planting mechanism";
-  std::vector<FlagSpec> common = {
-      flag("poses", "key poses as CSV with columns x_mm,y_mm,angle_deg (instead of the study's [poses])", "", false),
-      flag("harmonics", "harmonics K of the ratio's log-Fourier series", "buildable.harmonics"),
-      flag("ratio_min", "lower bound of the total ratio I", "buildable.ratio_min"),
-      flag("ratio_max", "upper bound of the total ratio I", "buildable.ratio_max"),
-      flag("position_cap_mm", "largest position error allowed (trade against angle)", "buildable.position_cap_mm"),
-      flag("angle_cap_deg", "largest clamp-angle error allowed (trade against position)", "buildable.angle_cap_deg"),
-      flag("angle_weight_mm_per_deg", "weight of angle error in the minimax objective", "buildable.angle_weight_mm_per_deg"),
-      flag("starts", "independent DE starts of the buildable search", "buildable.starts"),
-      flag("generations", "DE generations per start", "buildable.generations"),
-      switch_flag("enforce", "make every seed 002 requirement (§1.2.1) a constraint of the buildable search",
-                  "requirements.enforce"),
-      flag("split", "ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the paper's k_s = 1, "
-           "does not close)", "gears.split")};
-  std::vector<FlagSpec> synth = common;
-  synth.insert(synth.begin(), flag("method", "paper | buildable (default)", "synthesis.method"));
+  std::vector<Flag> common = {
+      option_flag("poses", "key poses as CSV with columns x_mm,y_mm,angle_deg (instead of the study's [poses])", "CSV"),
+      key_flag("buildable.harmonics", "harmonics K of the ratio's log-Fourier series"),
+      key_flag("buildable.ratio_min", "lower bound of the total ratio I"),
+      key_flag("buildable.ratio_max", "upper bound of the total ratio I"),
+      key_flag("buildable.position_cap_mm", "largest position error allowed (trade against angle)"),
+      key_flag("buildable.angle_cap_deg", "largest clamp-angle error allowed (trade against position)"),
+      key_flag("buildable.angle_weight_mm_per_deg", "weight of angle error in the minimax objective"),
+      key_flag("buildable.starts", "independent DE starts of the buildable search"),
+      key_flag("buildable.generations", "DE generations per start"),
+      switch_flag("requirements.enforce", "make every seed 002 requirement (§1.2.1) a constraint of the buildable search"),
+      key_flag("gears.split", "ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the paper's "
+                              "k_s = 1, does not close)")};
+  std::vector<Flag> synth = common;
+  synth.insert(synth.begin(), key_flag("synthesis.method", "paper | buildable (default)"));
   c.verbs.push_back(Verb{"synth",
                          "Synthesise the mechanism from key poses: --method paper (eq. (1)-(9), defects, audit) or "
                          "buildable (default: a closed, smooth, checked gear train)",

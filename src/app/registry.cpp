@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -10,8 +12,8 @@
 namespace tdk::app {
 
 const std::vector<Capability>& registry() {
-  // Report order: seed 001 (cam, tray, needle; doe holds the L9 of seed 001 and the BBD of seed 003; dem),
-  // seed 002 (planetary), seed 003 (feed).
+  // Report order: the cam end-effector paper (cam, tray, needle; doe holds its L9 and the feeding-device
+  // paper's BBD; dem), the planting-mechanism paper (planetary), the feeding-device paper (feed).
   static const std::vector<Capability> r = {
       make_cam_capability(),
       make_tray_capability(),
@@ -42,6 +44,97 @@ std::optional<std::string> Invocation::option(const std::string& name) const {
   return it->second;
 }
 
+// ---- Flags ----------------------------------------------------------------------------------
+
+namespace {
+std::string last_part(const std::string& key) {
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+}  // namespace
+
+Flag Flag::named(std::string flag_name) const {
+  Flag f = *this;
+  f.name = std::move(flag_name);
+  return f;
+}
+
+Flag key_flag(std::string key, std::string help) {
+  Flag f;
+  f.name = last_part(key);
+  f.help = std::move(help);
+  f.key = std::move(key);
+  return f;
+}
+
+Flag list_flag(std::string key, std::string help) {
+  Flag f = key_flag(std::move(key), std::move(help));
+  f.kind = Flag::Kind::kList;
+  f.value_name = "A,B,...";
+  return f;
+}
+
+Flag switch_flag(std::string key, std::string help) {
+  Flag f = key_flag(std::move(key), std::move(help));
+  f.kind = Flag::Kind::kSwitch;
+  f.value_name.clear();
+  return f;
+}
+
+Flag option_flag(std::string name, std::string help, std::string value_name) {
+  Flag f;
+  f.name = std::move(name);
+  f.help = std::move(help);
+  f.value_name = std::move(value_name);
+  return f;
+}
+
+std::string list_value_to_toml(const std::string& value) {
+  const auto first = value.find_first_not_of(' ');
+  if (first != std::string::npos && value[first] == '[') return value;
+  std::string out = "[";
+  std::size_t start = 0;
+  while (start <= value.size()) {
+    const auto comma = value.find(',', start);
+    std::string item = value.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const auto a = item.find_first_not_of(' '), b = item.find_last_not_of(' ');
+    item = a == std::string::npos ? std::string() : item.substr(a, b - a + 1);
+    // A number (or true/false) stays bare; anything else becomes a TOML string.
+    char* end = nullptr;
+    const bool number = !item.empty() && (std::strtod(item.c_str(), &end), end == item.c_str() + item.size());
+    const bool literal = number || item == "true" || item == "false";
+    if (out.size() > 1) out += ", ";
+    out += literal ? item : nlohmann::json(item).dump();
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out + "]";
+}
+
+// ---- The verb skeleton ----------------------------------------------------------------------
+
+Output::Output(const Invocation& inv) : png_(inv.png) {
+  if (inv.write_files) dir_.emplace(inv.out_dir, io::CsvOptions{.bom = inv.bom});
+}
+
+void Output::csv(const std::string& name, const Table& t) {
+  if (dir_) dir_->write_csv(name, t);
+}
+
+void Output::svg(const std::string& name, const std::string& svg) {
+  if (dir_) dir_->write_svg(name, svg, png_);
+}
+
+void Output::text(const std::string& name, std::string_view content) {
+  if (dir_) dir_->write_text(name, content);
+}
+
+void Output::json(const std::string& name, const nlohmann::json& j) {
+  if (dir_) dir_->write_json(name, j);
+}
+
+const std::vector<std::string>& Output::files() const { return dir_ ? dir_->files() : none_; }
+
 io::Study load_study(const Invocation& inv) {
   if (inv.study) return io::Study::load(*inv.study, inv.overrides);
   return io::Study::empty(inv.overrides);
@@ -52,6 +145,25 @@ std::filesystem::path examples_dir() {
   return std::filesystem::path(TDK_SOURCE_DIR) / "examples";
 }
 
+namespace {
+
+int exit_code(Outcome o) { return o == Outcome::kOk ? 0 : 3; }
+
+// The skeleton around a verb's body: load the study, run the body, time it, write the standard
+// files and map the outcome to the exit code.
+VerbResult run_body(const std::string& capability_verb, const Verb& v, const Invocation& inv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  VerbContext ctx{inv, load_study(inv), Output(inv)};
+  VerbResult r = v.body(ctx);
+  r.files = ctx.out.files();
+  r.exit_code = exit_code(r.outcome);
+  write_standard_files(inv, capability_verb, ctx.study, r,
+                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return r;
+}
+
+}  // namespace
+
 VerbResult run_verb(const std::string& capability, const std::string& verb, const Invocation& inv) {
   const Capability* c = find_capability(capability);
   if (!c) throw InputError(Problem{"", 0, 0, "", fmt::format("unknown capability '{}'", capability), "see tdk --help"});
@@ -59,6 +171,7 @@ VerbResult run_verb(const std::string& capability, const std::string& verb, cons
   if (!v)
     throw InputError(Problem{"", 0, 0, "", fmt::format("unknown verb '{} {}'", capability, verb),
                              fmt::format("see tdk {} --help", capability)});
+  if (v->body) return run_body(capability + " " + verb, *v, inv);
   return v->run(inv);
 }
 
@@ -78,22 +191,123 @@ void write_standard_files(const Invocation& inv, const std::string& capability_v
   for (const auto& f : out.files()) r.files.push_back(f);
 }
 
-VerbResult audit_result(const Invocation& inv, const io::Study& st, const std::string& capability_verb,
-                        const std::string& section_id, const std::string& section_title, const Audit& a,
-                        std::chrono::steady_clock::time_point t0) {
+VerbResult audit_result(VerbContext& ctx, const std::string& capability_verb, const std::string& section_id,
+                        const std::string& section_title, const Audit& a) {
   VerbResult out;
   out.json = {{"capability", capability_verb}, {"audit", a.to_json()}};
-  out.text = a.to_text();
+  out.text = a.to_text() + a.brief();
   out.section = report::Section(section_id, section_title);
   out.section.audit(a);
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("audit.csv", a.to_table());
-    out.files = o.files();
-  }
-  write_standard_files(inv, capability_verb, st, out,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  ctx.out.csv("audit.csv", a.to_table());
   return out;
+}
+
+// ---- Command-line checks --------------------------------------------------------------------
+
+namespace {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string joined(const std::vector<std::string>& v, const std::string& prefix = "") {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + prefix + x;
+  return s;
+}
+
+std::string suggestion(const std::string& word, const std::vector<std::string>& candidates,
+                       const std::string& prefix = "") {
+  const auto near = did_you_mean(word, candidates);
+  return near.empty() ? std::string() : fmt::format("; did you mean '{}{}'?", prefix, near.front());
+}
+
+}  // namespace
+
+std::vector<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  std::vector<std::pair<std::size_t, std::string>> scored;
+  const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    const bool prefix = !word.empty() && c.rfind(word, 0) == 0;
+    if (d <= limit || prefix) scored.emplace_back(prefix ? 0 : d, c);
+  }
+  std::stable_sort(scored.begin(), scored.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::string> out;
+  for (const auto& [d, c] : scored) out.push_back(c);
+  return out;
+}
+
+const std::vector<GlobalFlag>& global_flags() {
+  static const std::vector<GlobalFlag> g = {
+      {"out", "o", "Output folder (default out/<study>/<noun>-<verb>)", "DIR"},
+      {"json", "", "Print results as one JSON document on stdout", ""},
+      {"seed", "", "Seed of every random stream (default 1)", "N"},
+      {"threads", "j", "Worker threads (results identical at any count)", "N"},
+      {"quiet", "q", "No logs or progress on stderr", ""},
+      {"verbose", "v", "More logs on stderr", ""},
+      {"progress", "", "Progress on stderr: auto (bar on a terminal), json, none", "MODE"},
+      {"png", "", "Also write a PNG beside every SVG (needs rsvg-convert)", ""},
+      {"bom", "", "Write CSV with a UTF-8 byte-order mark (Excel and Chinese headers)", ""},
+      {"set", "", "Override any study key: --set section.key=value (repeatable)", "KEY=VALUE"},
+      {"help", "h", "Print this help and exit", ""},
+  };
+  return g;
+}
+
+std::optional<std::string> check_command_line(const std::vector<std::string>& args) {
+  for (const auto& a : args)
+    if (a == "--version" || a == "--help" || a == "-h") return std::nullopt;
+  // `tdk <noun> <verb> ...`: anything else (no noun, a flag first) is left to the parser's own message.
+  std::vector<std::string> words;
+  for (std::size_t i = 0; i < std::min<std::size_t>(args.size(), 2); ++i) {
+    if (args[i].empty() || args[i][0] == '-') break;
+    words.push_back(args[i]);
+  }
+  std::vector<std::string> globals;
+  for (const auto& g : global_flags()) globals.push_back(g.name);
+  std::vector<std::string> longs;  // long flags, without dashes and "=value"
+  for (std::size_t i = words.size(); i < args.size(); ++i)
+    if (args[i].rfind("--", 0) == 0 && args[i].size() > 2) longs.push_back(args[i].substr(2, args[i].find('=') - 2));
+  std::vector<std::string> nouns;
+  for (const auto& c : registry()) nouns.push_back(c.name);
+  nouns.push_back("demo");
+  if (words.empty()) return std::nullopt;  // CLI11 says what is missing
+  const std::string& noun = words[0];
+  if (std::find(nouns.begin(), nouns.end(), noun) == nouns.end())
+    return fmt::format("unknown noun '{}'{}\nnouns: {}\n(tdk --help lists them)", noun, suggestion(noun, nouns),
+                       joined(nouns));
+  std::vector<std::string> flags = globals;
+  if (noun == "demo") {
+    flags.push_back("quick");
+  } else {
+    const Capability& c = *find_capability(noun);
+    std::vector<std::string> verbs;
+    for (const auto& v : c.verbs) verbs.push_back(v.name);
+    if (words.size() < 2)
+      return fmt::format("'tdk {}' needs a verb: {}\n(tdk {} --help describes them)", noun, joined(verbs), noun);
+    const std::string& verb = words[1];
+    const Verb* v = find_verb(c, verb);
+    if (!v)
+      return fmt::format("unknown verb '{} {}'{}\nverbs of {}: {}", noun, verb, suggestion(verb, verbs), noun,
+                         joined(verbs));
+    for (const auto& f : v->flags) flags.push_back(f.name);
+  }
+  for (const auto& l : longs)
+    if (std::find(flags.begin(), flags.end(), l) == flags.end())
+      return fmt::format("unknown flag '--{}'{}\nflags: {}", l, suggestion(l, flags, "--"), joined(flags, "--"));
+  return std::nullopt;
 }
 
 VerbResult run_demo(const Invocation& inv) {
@@ -143,7 +357,7 @@ VerbResult run_demo(const Invocation& inv) {
   inv.run.report(1.0, "report");
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
   const std::string html = report::render_html(
-      sections, "tdk demo: the built-in studies of seeds 001, 002 and 003",
+      sections, "tdk demo: the built-in studies of the three papers",
       fmt::format("Transplanter Design Kit {}. Every figure below was computed by tdk from the study files in "
                   "examples/; where a paper's printed figure does not follow from its own equations, the audit "
                   "tables say so and by how much. {} studies, {:.1f} s.{}",

@@ -1,13 +1,14 @@
 // `tdk tray`: the plug-tray catalogue and the pitch steps a spacing cam must make (seed 001).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
-#include "seed001_parse.hpp"
-#include "tdk/cam/cylindrical_cam.hpp"
+#include "tdk/tray/study.hpp"
+#include "tdk/cam/study.hpp"
+#include "tdk/cam/tray_steps.hpp"
+#include "tdk/core/text.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/io/output.hpp"
 #include "tdk/plot/figure.hpp"
@@ -41,14 +42,13 @@ std::vector<tray::Tray> all_trays(const std::vector<tray::Tray>& user) {
   return v;
 }
 
-VerbResult tray_list(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
-  const auto user = seed001::parse_user_trays(st.root());
+VerbResult tray_list(VerbContext& ctx) {
+  io::Study& st = ctx.study;
+  const auto user = tray::parse_user_trays(st.root());
   // A tray study may also hold what `tray steps` reads; `list` checks it the same way and ignores it.
   {
     io::Section root = st.root();
-    seed001::parse_cam(root.section("cam"));
+    cam::parse_geometry(root.section("cam"));
     io::Section steps = root.section("steps");
     for (const auto& k : steps.keys()) steps.accept(k);
   }
@@ -67,131 +67,72 @@ VerbResult tray_list(const Invocation& inv) {
                                 : std::string());
   out.section = report::Section("tray_list", "Plug-tray catalogue");
   out.section.table(t, "Trays: pitch = footprint/count unless measured; θ by eq. (7)", 5);
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("trays.csv", t);
-    out.files = o.files();
-  }
-  write_standard_files(inv, "tray list", st, out,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  ctx.out.csv("trays.csv", t);
   return out;
 }
 
-VerbResult tray_steps(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
-  io::Section root = st.root();
-  const auto user = seed001::parse_user_trays(root);
-  cam::CamGeometry base = seed001::parse_cam(root.section("cam"));
-  io::Section s = root.section("steps", true);
-  const auto from = s.strings("from");
-  const auto to = s.strings("to");
-  const auto side_name = s.choice("side", {"long", "short"}, "long");
-  const tray::Side side = side_name == "short" ? tray::Side::kShort : tray::Side::kLong;
-  std::vector<double> cam_steps;
-  if (s.has("cam_spacing_steps_mm")) cam_steps = s.quantities("cam_spacing_steps_mm", u::mm);
-  const double tol = s.quantity("mismatch_tolerance_mm", u::mm, 0.5e-3, Bounds::non_negative());
-  if (from.size() != to.size()) s.problem("to", fmt::format("{} 'from' trays but {} 'to' trays", from.size(), to.size()));
-  if (!cam_steps.empty() && cam_steps.size() != from.size())
-    s.problem("cam_spacing_steps_mm", fmt::format("{} steps for {} tray pairs", cam_steps.size(), from.size()));
-  std::vector<std::pair<const tray::Tray*, const tray::Tray*>> pairs;
-  for (std::size_t i = 0; i < std::min(from.size(), to.size()); ++i)
-    pairs.emplace_back(seed001::resolve_tray(s, "from", from[i], user), seed001::resolve_tray(s, "to", to[i], user));
-  st.finish();
-
-  // Pitch steps against the cam's steps.
-  VerbResult out;
-  CheckList checks;
-  Table t({"from", "to", "pitch_from_mm", "pitch_to_mm", "pitch_step_mm", "pitch_step_other_side_mm", "cam_step_mm",
-           "mismatch_mm"});
-  std::vector<double> pitches;
-  json steps = json::array();
+// The bar chart of the pitch steps, with the cam's steps beside them.
+plot::Figure steps_figure(const cam::TrayStepsResult& r, const std::string& side) {
   std::vector<std::string> cats;
   std::vector<double> pv, cv;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const auto ps = tray::pitch_step(*pairs[i].first, *pairs[i].second);
-    const double step = side == tray::Side::kLong ? ps.step_long : ps.step_short;
-    const double other = side == tray::Side::kLong ? ps.step_short : ps.step_long;
-    const double pf = tray::pitch(*pairs[i].first, side), pt = tray::pitch(*pairs[i].second, side);
-    pitches.push_back(pf);
-    pitches.push_back(pt);
-    const double cs = cam_steps.empty() ? NAN : cam_steps[i];
-    t.add_row({ps.from, ps.to, to_mm(pf), to_mm(pt), to_mm(step), to_mm(other), to_mm(cs), to_mm(cs - step)});
-    steps.push_back({{"from", ps.from}, {"to", ps.to}, {"pitch_step_mm", to_mm(step)}, {"other_side_step_mm", to_mm(other)},
-                     {"cam_step_mm", cam_steps.empty() ? json(nullptr) : json(to_mm(cs))},
-                     {"mismatch_mm", cam_steps.empty() ? json(nullptr) : json(to_mm(cs - step))}});
-    cats.push_back(ps.from + " → " + ps.to);
-    pv.push_back(to_mm(step));
-    if (!cam_steps.empty()) {
-      cv.push_back(to_mm(cs));
-      checks.add(make_check(fmt::format("tray.step_{}_{}", ps.from, ps.to),
-                            fmt::format("cam spacing step {} → {} matches the pitch step", ps.from, ps.to), "mm",
-                            to_mm(cs - step), -to_mm(tol), to_mm(tol), "mismatch = cam step − pitch step"));
-    }
+  for (const auto& s : r.steps) {
+    cats.push_back(s.from + " → " + s.to);
+    pv.push_back(to_mm(s.step));
+    if (std::isfinite(s.cam_step)) cv.push_back(to_mm(s.cam_step));
   }
-
-  // A cam that matches exactly: s = 0 at the smallest pitch, lift to the largest (same law and radius).
-  cam::CamGeometry sized = base;
-  const auto [mn, mx] = std::minmax_element(pitches.begin(), pitches.end());
-  Table tz({"tray", "pitch_mm", "follower_s_mm", "cam_angle_deg"});
-  json sized_j = json::object();
-  if (!pitches.empty() && *mx > *mn) {
-    sized.min_spacing = *mn;
-    sized.lift = 0.5 * (*mx - *mn);
-    std::vector<std::string> seen;
-    for (const auto& pr : pairs)
-      for (const tray::Tray* x : {pr.first, pr.second}) {
-        if (std::find(seen.begin(), seen.end(), x->name) != seen.end()) continue;
-        seen.push_back(x->name);
-        const double p = tray::pitch(*x, side), sl = cam::lift_for_spacing(sized, p);
-        tz.add_row({x->name, to_mm(p), to_mm(sl), to_deg(cam::angle_for_lift(sized, sl))});
-      }
-    const double alpha = cam::pressure_angle_peaks(sized)[0].angle;
-    sized_j = {{"min_spacing_mm", to_mm(sized.min_spacing)}, {"lift_mm", to_mm(sized.lift)},
-               {"pressure_angle_mean_deg", to_deg(alpha)}, {"positions", tz.to_json()}};
-    checks.add(make_check("tray.sized_cam_pressure_angle", "sized cam: max pressure angle at r_m ≤ [φ]", "deg",
-                          to_deg(alpha), -INFINITY, to_deg(sized.pressure_angle_limit),
-                          fmt::format("lift {:.3f} mm on r_m = {:.2f} mm", to_mm(sized.lift), to_mm(cam::mean_radius(sized)))));
-  }
-
-  out.json = {{"capability", "tray steps"}, {"side", side_name}, {"steps", steps}, {"sized_cam", sized_j},
-              {"checks", checks.to_json()}, {"pass", checks.all_pass()}};
-  for (std::size_t i = 0; i < pairs.size(); ++i)
-    out.text += fmt::format("{} → {}: pitch step {:.2f} mm ({} side){}\n", pairs[i].first->name, pairs[i].second->name,
-                            pv[i], side_name,
-                            cam_steps.empty() ? std::string()
-                                              : fmt::format(", cam gives {:.2f} mm, mismatch {:+.2f} mm", cv[i], cv[i] - pv[i]));
-  if (!sized_j.empty())
-    out.text += fmt::format("matching cam: spacing {:.2f} mm at s = 0, lift {:.3f} mm, pressure angle {:.2f}° at r_m\n",
-                            to_mm(sized.min_spacing), to_mm(sized.lift), sized_j["pressure_angle_mean_deg"].get<double>());
-
-  plot::Figure f;
-  f.title = "Spacing steps between trays";
-  f.xlabel = "tray change";
-  f.ylabel = "spacing step (mm)";
-  f.bar(cats, pv, fmt::format("tray pitch step ({} side)", side_name));
+  plot::Figure f("Spacing steps between trays", "tray change", "spacing step (mm)");
+  f.bar(cats, pv, fmt::format("tray pitch step ({} side)", side));
   if (!cv.empty()) f.bar(cats, cv, "what the cam gives");
   f.ymin = 0;
   double top = 0.0;
   for (double v : pv) top = std::max(top, v);
   for (double v : cv) top = std::max(top, v);
   f.ymax = 1.35 * top;  // room for the legend above the bars
+  return f;
+}
+
+VerbResult tray_steps(VerbContext& ctx) {
+  const cam::TrayStepsSpec sp = cam::parse_tray_steps(ctx.study);
+  ctx.study.finish();
+  const cam::TrayStepsResult r = cam::run_tray_steps(sp);
+  const std::string side = tray::to_string(sp.side);
+  const bool with_cam = !sp.cam_steps.empty();
+
+  VerbResult out;
+  Table t({"from", "to", "pitch_from_mm", "pitch_to_mm", "pitch_step_mm", "pitch_step_other_side_mm", "cam_step_mm",
+           "mismatch_mm"});
+  json steps = json::array();
+  for (const auto& s : r.steps) {
+    const double cs = to_mm(s.cam_step), mismatch = to_mm(s.cam_step - s.step);
+    t.add_row({s.from, s.to, to_mm(s.pitch_from), to_mm(s.pitch_to), to_mm(s.step), to_mm(s.other_side), cs, mismatch});
+    steps.push_back({{"from", s.from}, {"to", s.to}, {"pitch_step_mm", to_mm(s.step)},
+                     {"other_side_step_mm", to_mm(s.other_side)}, {"cam_step_mm", with_cam ? json(cs) : json(nullptr)},
+                     {"mismatch_mm", with_cam ? json(mismatch) : json(nullptr)}});
+    out.text += fmt::format("{} → {}: pitch step {:.2f} mm ({} side){}\n", s.from, s.to, to_mm(s.step), side,
+                            with_cam ? fmt::format(", cam gives {:.2f} mm, mismatch {} mm", cs, signed_fixed(mismatch, 2))
+                                     : std::string());
+  }
+  json sized = json::object();
+  if (r.sized) {
+    sized = {{"min_spacing_mm", to_mm(r.sized_cam.min_spacing)}, {"lift_mm", to_mm(r.sized_cam.lift)},
+             {"pressure_angle_mean_deg", to_deg(r.sized_pressure_angle)}, {"positions", r.positions.to_json()}};
+    out.text += fmt::format("matching cam: spacing {:.2f} mm at s = 0, lift {:.3f} mm, pressure angle {:.2f}° at r_m\n",
+                            to_mm(r.sized_cam.min_spacing), to_mm(r.sized_cam.lift), to_deg(r.sized_pressure_angle));
+  }
+  out.json = {{"capability", "tray steps"}, {"side", side}, {"steps", steps}, {"sized_cam", sized},
+              {"checks", r.checks.to_json()}, {"pass", r.checks.all_pass()}};
+
+  const plot::Figure f = steps_figure(r, side);
   out.section = report::Section("tray_steps", "Pitch steps between trays against the cam");
   out.section.figure(f.svg(), "Pitch steps between trays and the cam's spacing steps");
   out.section.table(t, "Pitch steps (mm)", 5);
-  if (!tz.empty()) out.section.table(tz, "A cam sized to match the trays exactly", 5);
-  out.section.checks(checks, "Matching");
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("steps.csv", t);
-    if (!tz.empty()) o.write_csv("sized_cam.csv", tz);
-    o.write_svg("steps.svg", f.svg(), inv.png);
-    o.write_csv("checks.csv", checks.to_table());
-    out.files = o.files();
-  }
-  out.exit_code = checks.all_pass() ? 0 : 3;
-  write_standard_files(inv, "tray steps", st, out,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (!r.positions.empty()) out.section.table(r.positions, "A cam sized to match the trays exactly", 5);
+  out.section.checks(r.checks, "Matching");
+  ctx.out.csv("steps.csv", t);
+  if (!r.positions.empty()) ctx.out.csv("sized_cam.csv", r.positions);
+  ctx.out.svg("steps.svg", f.svg());
+  ctx.out.csv("checks.csv", r.checks.to_table());
+  out.outcome = r.checks.all_pass() ? Outcome::kOk : Outcome::kFailsRequirements;
   return out;
 }
 
@@ -201,11 +142,15 @@ Capability make_tray_capability() {
   Capability c;
   c.name = "tray";
   c.help = "Plug trays: catalogue, pitch, ridge angle, and the pitch steps a spacing cam must make";
-  c.report_title = "Seed 001: plug trays and spacing steps";
+  c.report_title = "The cam end-effector paper (Cui et al. 2022): plug trays and spacing steps";
   c.verbs = {
-      {"list", "The tray catalogue (China 540 × 280, Japan 300 × 590, the seed's trays) and the study's trays", {}, tray_list},
-      {"steps", "Pitch steps between trays, against the cam's steps, and a cam sized to match",
-       {{"side", "Pitch along the long or short side", "steps.side"}}, tray_steps},
+      {.name = "list",
+       .help = "The tray catalogue (China 540 × 280, Japan 300 × 590, the seed's trays) and the study's trays",
+       .body = tray_list},
+      {.name = "steps",
+       .help = "Pitch steps between trays, against the cam's steps, and a cam sized to match",
+       .flags = {key_flag("steps.side", "Pitch along the long or short side")},
+       .body = tray_steps},
   };
   c.demo = {{"list", "seed001_trays.toml", "seed001_trays"}, {"steps", "seed001_trays.toml", "seed001_tray_steps"}};
   return c;

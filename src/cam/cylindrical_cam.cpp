@@ -36,16 +36,26 @@ double angle_for_lift(const CamGeometry& g, double s) {
     // seed 001: s = 6.25(1 − cos φ) ⇒ φ = acos(1 − s/6.25), scaled to the rise angle.
     return g.rise_angle / kPi * std::acos(1.0 - 2.0 * q);
   }
-  // Bisection on the monotone normalised rise S(u) = q.
-  double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < 60; ++i) {
+  // The ends exactly: a full rise ends at the rise angle, not where S(u) first rounds to 1.
+  if (q <= 0.0) return 0.0;
+  if (q >= 1.0) return g.rise_angle;
+  // Bisection on the lower half only, where S(u) is small and resolved to its relative precision:
+  // S is flat near u = 1 (poly4567 to its third derivative), so there S(u) = q cannot be told
+  // from S(u) = 1 within a few 1e-5 of u. An odd-symmetric law, S(1 − u) = 1 − S(u), gives the
+  // upper half from the lower: u(q) = 1 − u(1 − q), with 1 − q formed from (h − s) exactly.
+  const bool upper = q > 0.5;
+  const double p = upper ? std::clamp((g.lift - s) / g.lift, 0.0, 0.5) : q;
+  double lo = 0.0, hi = 0.5;
+  for (int i = 0; i < 64 && hi - lo > 0.0; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (kinematics::evaluate(g.rise_law, mid).s < q)
+    if (mid == lo || mid == hi) break;
+    if (kinematics::evaluate(g.rise_law, mid).s < p)
       lo = mid;
     else
       hi = mid;
   }
-  return g.rise_angle * 0.5 * (lo + hi);
+  const double u = 0.5 * (lo + hi);
+  return g.rise_angle * (upper ? 1.0 - u : u);
 }
 
 double pressure_angle(const CamGeometry& g, double phi, double r) {

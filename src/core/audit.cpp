@@ -98,4 +98,21 @@ std::string Audit::to_text() const {
   return s;
 }
 
+std::string Audit::brief() const {
+  std::string s = fmt::format("{} agree, {} differ", count(Verdict::kAgrees), count(Verdict::kDiffers));
+  std::string sep = ": ";
+  for (const auto& r : rows) {
+    if (r.verdict != Verdict::kDiffers) continue;
+    const std::string unit = r.unit.empty() ? "" : " " + r.unit;
+    if (r.paper)
+      s += fmt::format("{}{} (paper {:.4g}, tdk {:.4g}{}, {:+.3g})", sep, r.id, *r.paper, r.computed, unit,
+                       r.difference());
+    else
+      s += fmt::format("{}{} (paper {}, tdk {:.4g}{})", sep, r.id, r.paper_text.empty() ? "-" : r.paper_text,
+                       r.computed, unit);
+    sep = ", ";
+  }
+  return s;
+}
+
 }  // namespace tdk

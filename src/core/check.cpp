@@ -77,4 +77,16 @@ std::string CheckList::to_text() const {
   return s;
 }
 
+std::string CheckList::brief(const std::string& what) const {
+  std::string s = fmt::format("{} of {} {} met", checks.size() - failures(), checks.size(), what);
+  std::string sep = "; not met: ";
+  for (const auto& c : checks) {
+    if (c.pass) continue;
+    const std::string value = std::isfinite(c.value) ? fmt::format("{:.4g}", c.value) : std::string("not finite");
+    s += fmt::format("{}{} = {}{}{} (needs {})", sep, c.id, value, c.unit.empty() ? "" : " ", c.unit, c.bound_text());
+    sep = ", ";
+  }
+  return s;
+}
+
 }  // namespace tdk

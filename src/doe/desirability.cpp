@@ -75,6 +75,45 @@ double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
 }
 }  // namespace
 
+namespace {
+
+// One bounded subplex run from x (in place), its first simplex `step` wide.
+void subplex(Problem& pb, const OptimizeOptions& opt, std::vector<double>& x, double step) {
+  const auto k = static_cast<unsigned>(x.size());
+  nlopt_opt o = nlopt_create(NLOPT_LN_SBPLX, k);
+  std::vector<double> lo(k, opt.lo), hi(k, opt.hi);
+  nlopt_set_lower_bounds(o, lo.data());
+  nlopt_set_upper_bounds(o, hi.data());
+  nlopt_set_max_objective(o, nlopt_objective, &pb);
+  nlopt_set_xtol_abs1(o, opt.xtol);
+  nlopt_set_ftol_rel(o, 1e-14);
+  nlopt_set_maxeval(o, 4000);
+  nlopt_set_initial_step1(o, step);
+  double f = 0;
+  nlopt_optimize(o, x.data(), &f);
+  nlopt_destroy(o);
+}
+
+// Polishes one start: subplex, then restarts of it from its own result with a fresh simplex until
+// D stops rising. A simplex method can stall on the ridge where one d_i saturates (D has a kink
+// there) short of the optimum along the ridge; a new simplex at the stall point walks on (the
+// restart rule of Nelder-Mead practice).
+void polish_start(Problem& pb, const OptimizeOptions& opt, std::vector<double>& x) {
+  const double width = opt.hi - opt.lo;
+  subplex(pb, opt, x, 0.1 * width);
+  double d = overall(pb, x.data());
+  for (int restart = 0; restart < 20; ++restart) {
+    std::vector<double> y = x;
+    subplex(pb, opt, y, 0.01 * width);
+    const double dy = overall(pb, y.data());
+    if (!(dy > d + 1e-15 * std::max(1.0, d))) break;
+    x = y;
+    d = dy;
+  }
+}
+
+}  // namespace
+
 Optimum optimize_desirability(const std::vector<const RegressionResult*>& models,
                               const std::vector<ResponseGoal>& goals, const OptimizeOptions& opt) {
   const int k = static_cast<int>(models.front()->terms.front().powers.size());
@@ -105,18 +144,7 @@ Optimum optimize_desirability(const std::vector<const RegressionResult*>& models
   const int npol = std::min<int>(opt.polish, static_cast<int>(scored.size()));
   for (int s = 0; s < npol; ++s) {
     grid_point(scored[static_cast<std::size_t>(s)].second);
-    nlopt_opt o = nlopt_create(NLOPT_LN_SBPLX, static_cast<unsigned>(k));
-    std::vector<double> lo(static_cast<std::size_t>(k), opt.lo), hi(static_cast<std::size_t>(k), opt.hi);
-    nlopt_set_lower_bounds(o, lo.data());
-    nlopt_set_upper_bounds(o, hi.data());
-    nlopt_set_max_objective(o, nlopt_objective, &pb);
-    nlopt_set_xtol_abs1(o, opt.xtol);
-    nlopt_set_ftol_rel(o, 1e-14);
-    nlopt_set_maxeval(o, 4000);
-    nlopt_set_initial_step1(o, 0.1 * (opt.hi - opt.lo));
-    double f = 0;
-    nlopt_optimize(o, x.data(), &f);
-    nlopt_destroy(o);
+    polish_start(pb, opt, x);
     const double d = overall(pb, x.data());
     if (d > best.desirability + 1e-12) {
       best.desirability = d;

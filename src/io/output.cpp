@@ -1,14 +1,19 @@
 #include "tdk/io/output.hpp"
 
-#include <cstdio>
-#include <cstdlib>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include "tdk/core/error.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/version.hpp"
+
+extern "C" char** environ;  // NOLINT: POSIX, for posix_spawnp
 
 namespace tdk::io {
 
@@ -43,6 +48,26 @@ nlohmann::json to_json(const Provenance& p) {
           {"wall_s", p.wall_s}};
 }
 
+int run_program(const std::vector<std::string>& argv) {
+  // posix_spawnp with an argument vector: no shell ever sees the arguments, so a file name such as
+  // s'$(touch X)'.svg is only a name. stdout and stderr go to /dev/null.
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int err = ::posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (err != 0) return -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 void svg_to_png(const std::string& svg, const std::filesystem::path& png, double scale) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -50,9 +75,8 @@ void svg_to_png(const std::string& svg, const std::filesystem::path& png, double
   const fs::path tmp_svg = png.string() + fmt::format(".{}.svg.tmp", static_cast<long>(::getpid()));
   const fs::path tmp_png = png.string() + fmt::format(".{}.png.tmp", static_cast<long>(::getpid()));
   write_file_atomic(tmp_svg, svg);
-  const std::string cmd = fmt::format("rsvg-convert --zoom={} --background-color=white -f png -o '{}' '{}' 2>/dev/null",
-                                      scale, tmp_png.string(), tmp_svg.string());
-  const int rc = std::system(cmd.c_str());
+  const int rc = run_program({"rsvg-convert", fmt::format("--zoom={}", scale), "--background-color=white", "-f", "png",
+                              "-o", tmp_png.string(), tmp_svg.string()});
   fs::remove(tmp_svg, ec);
   if (rc != 0) {
     fs::remove(tmp_png, ec);

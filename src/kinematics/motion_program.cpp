@@ -89,6 +89,9 @@ std::vector<Joint> MotionProgram::joints(Boundary b, double tol) const {
   std::vector<Joint> out;
   if (segs_.empty()) return out;
   const std::size_t n = segs_.size();
+  const ProgramPoint pk = peaks();
+  double s_scale = std::abs(s0_);
+  for (double e : s_end_) s_scale = std::max(s_scale, std::abs(e));
   // The state just before joint k and just after it; the ends join rest or each other.
   auto before = [&](std::size_t k) -> ProgramPoint {
     if (k > 0) return eval(k - 1, x_[k - 1]);
@@ -112,10 +115,12 @@ std::vector<Joint> MotionProgram::joints(Boundary b, double tol) const {
     j.ds = post.s - pre.s;
     j.dv = post.v - pre.v;
     j.da = post.a - pre.a;
-    // Jumps are judged relative to the programme's scale of each quantity.
-    const double scale_s = std::max(1.0, std::abs(pre.s) + std::abs(post.s));
-    const double scale_v = std::max(1.0, std::abs(pre.v) + std::abs(post.v));
-    const double scale_a = std::max(1.0, std::abs(pre.a) + std::abs(post.a));
+    // Jumps are judged relative to the programme's own scale of each quantity (its largest
+    // position, its peak velocity and acceleration), never against an absolute number in the
+    // units of s and x: a rounding-level |Δv| of a few 1e-12 m/s is no jump.
+    const double scale_s = std::max(s_scale, std::abs(pre.s) + std::abs(post.s));
+    const double scale_v = std::max(pk.v, std::abs(pre.v) + std::abs(post.v));
+    const double scale_a = std::max(pk.a, std::abs(pre.a) + std::abs(post.a));
     if (std::abs(j.ds) > tol * scale_s)
       j.continuity = -1;
     else if (std::abs(j.dv) > tol * scale_v)

@@ -15,6 +15,37 @@ namespace tdk::plot {
 
 // ---- building ---------------------------------------------------------------------------------
 
+Figure::Figure(std::string t, std::string x, std::string y)
+    : title(std::move(t)), xlabel(std::move(x)), ylabel(std::move(y)) {}
+
+Style Style::limit() {
+  Style s;
+  s.color = "#cc0000";
+  s.dash = "6 3";
+  return s;
+}
+
+Style Style::outline() {
+  Style s;
+  s.color = "#555555";
+  s.width = 1.0;
+  return s;
+}
+
+Style Style::points(std::string marker, double size) {
+  Style s;
+  s.marker = std::move(marker);
+  s.marker_size = size;
+  s.color = "#d55e00";
+  return s;
+}
+
+Style Style::dashed(std::string dash) {
+  Style s;
+  s.dash = std::move(dash);
+  return s;
+}
+
 Figure& Figure::line(std::vector<double> x, std::vector<double> y, std::string label, Style s) {
   lines_.push_back({std::move(x), std::move(y), std::move(label), std::move(s), true});
   return *this;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <limits>
 #include <numbers>
 
@@ -120,61 +121,107 @@ NeedleFit check_needle(const Finger& f, const Tray& t, const NeedleOptions& o) {
   return r;
 }
 
-Audit seed001_needle_audit() {
+namespace {
+std::string failed_ids(const NeedleFit& a, const NeedleFit& b) {
+  std::string s;
+  for (const NeedleFit* f : {&a, &b})
+    for (const auto& c : f->checks.checks)
+      if (!c.pass) s += (s.empty() ? "" : ", ") + f->tray + " " + c.id.substr(7);
+  return s;
+}
+}  // namespace
+
+Audit seed001_needle_audit(const Finger& f, const Tray* t72, const Tray* t128) {
   Audit a;
-  a.source = "seed 001, §2.2 (finger and needles)";
-  const Tray* t72 = find_tray("seed001_72");
-  const Tray* t128 = find_tray("seed001_128");
-  Finger f;  // the seed's finger (defaults)
-  NeedleOptions paper_theta{RidgeSource::kMeasured, NeedleLengthForm::kPrinted};
+  a.source = "Cui et al. 2022 (the cam end-effector paper), §2.2: finger and needles";
+  if (!t72) t72 = find_tray("seed001_72");
+  if (!t128) t128 = find_tray("seed001_128");
+  const NeedleOptions paper_theta{RidgeSource::kMeasured, NeedleLengthForm::kPrinted};
   const NeedleFit c72 = check_needle(f, *t72, {}), c128 = check_needle(f, *t128, {});
   const NeedleFit p72 = check_needle(f, *t72, paper_theta), p128 = check_needle(f, *t128, paper_theta);
+  const double alpha = to_deg(f.included_angle);
+  auto cell = [](const Tray& t) {
+    return fmt::format("{:g}/{:g}/{:g} mm", to_mm(*t.cell_top), to_mm(*t.cell_bottom), to_mm(*t.depth));
+  };
+  auto measured = [](const NeedleFit& p) { return to_deg(p.theta); };
 
-  a.add(audit_compare("needle.ridge_angle_72", "ridge angle θ, 72-cell (eq. 7)", "deg", 11.2, to_deg(c72.theta_computed),
-                      0.05, "eq. (7) with 40/22/40 mm gives 12.68°; the paper's 11.2° is a measured value"));
-  a.add(audit_compare("needle.ridge_angle_128", "ridge angle θ, 128-cell (eq. 7)", "deg", 11.9,
-                      to_deg(c128.theta_computed), 0.05, "eq. (7) with 30/13/36 mm gives 13.28°; the paper's 11.9° is measured"));
-  AuditRow inc{"needle.included_angle_margin", "α − θ for α = 10° (eq. 7 needs ≥ 0), 72-cell", "deg", std::nullopt,
-               to_deg(f.included_angle - c72.theta_computed), Verdict::kDiffers,
-               "the chosen α = 10° is below θ of both trays (11.2/11.9° measured, 12.68/13.28° by eq. 7)",
-               "α = 10° chosen as satisfying eq. (7)"};
-  a.add(inc);
-  a.add({"needle.root_margin_128", "d1 margin to the 128-cell top (eq. 6)", "mm", std::nullopt,
-         to_mm(*t128->cell_top - f.root_opening), Verdict::kDerived, "d1 = 28 < 30 mm: passes with 2 mm (12 mm on the 72-cell)",
+  // Eq. (7): the ridge angle, and α against it.
+  for (const auto& [fit, paper_fit, t, paper, id] :
+       {std::tuple{&c72, &p72, t72, 11.2, "72"}, std::tuple{&c128, &p128, t128, 11.9, "128"}})
+    a.add(audit_compare(fmt::format("needle.ridge_angle_{}", id), fmt::format("ridge angle θ, {} (eq. 7)", t->name),
+                        "deg", paper, to_deg(fit->theta_computed), 0.05,
+                        fmt::format("eq. (7) with {} gives {:.2f}°; the paper's {:g}° is a measured value "
+                                    "(the tray's measured θ: {:.2f}°)",
+                                    cell(*t), to_deg(fit->theta_computed), paper, measured(*paper_fit))));
+  const double margin72 = alpha - to_deg(c72.theta_computed), margin128 = alpha - to_deg(c128.theta_computed);
+  a.add({"needle.included_angle_margin", fmt::format("α − θ for α = {:g}° (eq. 7 needs ≥ 0), {}", alpha, t72->name),
+         "deg", std::nullopt, margin72, std::min(margin72, margin128) >= 0.0 ? Verdict::kAgrees : Verdict::kDiffers,
+         fmt::format("α = {:g}° against θ = {:.2f}/{:.2f}° measured and {:.2f}/{:.2f}° by eq. (7): margin {:+.2f}° "
+                     "({}), {:+.2f}° ({})",
+                     alpha, measured(p72), measured(p128), to_deg(c72.theta_computed), to_deg(c128.theta_computed),
+                     margin72, t72->name, margin128, t128->name),
+         "α = 10° chosen as satisfying eq. (7)"});
+
+  // Eq. (6): the openings.
+  const double root128 = to_mm(*t128->cell_top - f.root_opening), root72 = to_mm(*t72->cell_top - f.root_opening);
+  a.add({"needle.root_margin_128", "d1 margin to the 128-cell top (eq. 6)", "mm", std::nullopt, root128,
+         Verdict::kDerived,
+         fmt::format("d1 = {:g} mm against the {:g} mm top: margin {:+.2f} mm ({:+.2f} mm on {})", to_mm(f.root_opening),
+                     to_mm(*t128->cell_top), root128, root72, t72->name),
          ""});
-  a.add({"needle.tip_opening_128", "tip opening d2 on the 128-cell (bottom 13 mm)", "mm", std::nullopt,
-         to_mm(c128.tip_opening), Verdict::kDiffers,
-         fmt::format("d2 = d1 − 2h_k tan(α/2) = 21.70 > 13 mm: the 128-cell tray needs α ≥ {:.2f}°",
-                     to_deg(c128.alpha_for_tip)),
+  const bool tip_fits = c128.tip_opening < *t128->cell_bottom;
+  a.add({"needle.tip_opening_128", fmt::format("tip opening d2 on {} (bottom {:g} mm)", t128->name,
+                                               to_mm(*t128->cell_bottom)),
+         "mm", std::nullopt, to_mm(c128.tip_opening), tip_fits ? Verdict::kAgrees : Verdict::kDiffers,
+         fmt::format("d2 = d1 − 2h_k tan(α/2) = {:.2f} mm {} the {:g} mm bottom{}", to_mm(c128.tip_opening),
+                     tip_fits ? "<" : "≥", to_mm(*t128->cell_bottom),
+                     tip_fits ? std::string()
+                              : fmt::format(": this tray needs α ≥ {:.2f}°", to_deg(c128.alpha_for_tip))),
          "compatible with 72- and 128-cell trays"});
-  a.add({"needle.beta_min_72", "β_min, 72-cell (eq. 8, paper θ, from horizontal)", "deg", std::nullopt,
-         to_deg(p72.range.beta_min), Verdict::kDerived, "90° − θ", ""});
-  a.add({"needle.beta_max_72", "β_max, 72-cell (eq. 8, paper θ, from horizontal)", "deg", std::nullopt,
-         to_deg(p72.range.beta_max), Verdict::kDerived, "triangle ABC solved; ε = 3, h_z = h_k", ""});
-  a.add({"needle.beta_min_128", "β_min, 128-cell (eq. 8, paper θ)", "deg", std::nullopt, to_deg(p128.range.beta_min),
-         Verdict::kDerived, "90° − θ", ""});
-  a.add({"needle.beta_max_128", "β_max, 128-cell (eq. 8, paper θ)", "deg", std::nullopt, to_deg(p128.range.beta_max),
-         Verdict::kDerived, "triangle ABC solved", ""});
-  a.add({"needle.entry_angle_wall_depth_72", "depth where the 4° needle (from vertical) meets the 72-cell wall", "mm",
-         std::nullopt, to_mm(p72.wall_contact_depth), Verdict::kDiffers,
-         "4° is outside β's range from the horizontal and from the vertical (7.01–11.20°); only as the angle to the "
-         "wall (0–4.19°) is it admissible",
+
+  // Eq. (8): the entry-angle range at the measured θ.
+  const std::string tri = fmt::format("triangle ABC solved; ε = {:g} mm, h_z = h_k", to_mm(f.edge_distance));
+  for (const auto& [p, t, id] : {std::tuple{&p72, t72, "72"}, std::tuple{&p128, t128, "128"}}) {
+    a.add({fmt::format("needle.beta_min_{}", id), fmt::format("β_min, {} (eq. 8, paper θ, from horizontal)", t->name),
+           "deg", std::nullopt, to_deg(p->range.beta_min), Verdict::kDerived,
+           fmt::format("90° − θ = 90° − {:.2f}°", to_deg(p->theta)), ""});
+    a.add({fmt::format("needle.beta_max_{}", id), fmt::format("β_max, {} (eq. 8, paper θ, from horizontal)", t->name),
+           "deg", std::nullopt, to_deg(p->range.beta_max), Verdict::kDerived, tri, ""});
+  }
+  const double bmin = to_deg(p72.range.beta_min), bmax = to_deg(p72.range.beta_max), e = to_deg(f.entry_angle);
+  auto in = [&](double lo, double hi) { return e >= lo && e <= hi; };
+  const bool ok = in(90.0 - bmax, 90.0 - bmin) && f.convention == EntryConvention::kVertical;
+  a.add({"needle.entry_angle_wall_depth_72",
+         fmt::format("depth where the {:g}° needle (from the {}) meets the {} wall", e, to_string(f.convention),
+                     t72->name),
+         "mm", std::nullopt, to_mm(p72.wall_contact_depth), ok ? Verdict::kAgrees : Verdict::kDiffers,
+         fmt::format("{:g}° is {} β's range from the horizontal ({:.2f}–{:.2f}°), {} it from the vertical "
+                     "({:.2f}–{:.2f}°) and {} the range to the wall (0–{:.2f}°)",
+                     e, in(bmin, bmax) ? "inside" : "outside", bmin, bmax, in(90.0 - bmax, 90.0 - bmin) ? "inside" : "outside",
+                     90.0 - bmax, 90.0 - bmin, in(0.0, bmax - bmin) ? "inside" : "outside", bmax - bmin),
          "entry angle 4° (optimum)"});
-  a.add({"needle.length_limit_72", "needle length bound, 72-cell (eq. 9 as printed)", "mm", std::nullopt,
-         to_mm(p72.length_limit), Verdict::kDerived, "l ≤ h_k cos α; the geometric form l ≤ h_k/cos α gives 40.62", ""});
-  a.add({"needle.length_limit_128", "needle length bound, 128-cell (eq. 9 as printed)", "mm", std::nullopt,
-         to_mm(p128.length_limit), Verdict::kDerived, "l ≤ h_k cos α; geometric form gives 36.56", ""});
-  a.add({"needle.d3_lo_72", "d3 window lower end, 72-cell (eq. 10, all admissible β)", "mm", std::nullopt,
-         to_mm(p72.d3_lo), Verdict::kDerived, "the chosen d3 = 8 mm clears it by only 0.06 mm", ""});
-  a.add({"needle.d3_hi_72", "d3 window upper end, 72-cell", "mm", std::nullopt, to_mm(p72.d3_hi), Verdict::kDerived, "",
-         ""});
-  a.add({"needle.d3_lo_128", "d3 window lower end, 128-cell", "mm", std::nullopt, to_mm(p128.d3_lo), Verdict::kDerived,
-         "", ""});
-  a.add({"needle.d3_hi_128", "d3 window upper end, 128-cell", "mm", std::nullopt, to_mm(p128.d3_hi), Verdict::kDerived,
-         "", ""});
-  const double fails = static_cast<double>(c72.checks.failures() + c128.checks.failures());
-  a.add({"needle.failures", "failed constraints, seed finger on 72 + 128 trays (eq. 6–10)", "", std::nullopt, fails,
-         Verdict::kDiffers, "included angle (both trays), tip opening (128), entry angle from vertical (both)",
+
+  // Eq. (9) and (10): the needle length and the spacing window.
+  const double cos_a = std::cos(f.included_angle);
+  for (const auto& [p, t, id] : {std::tuple{&p72, t72, "72"}, std::tuple{&p128, t128, "128"}})
+    a.add({fmt::format("needle.length_limit_{}", id), fmt::format("needle length bound, {} (eq. 9 as printed)", t->name),
+           "mm", std::nullopt, to_mm(p->length_limit), Verdict::kDerived,
+           fmt::format("l ≤ h_k cos α; the geometric form l ≤ h_k/cos α gives {:.2f} mm", to_mm(*t->depth) / cos_a),
+           ""});
+  const double d3 = to_mm(f.needle_spacing);
+  for (const auto& [p, t, id] : {std::tuple{&p72, t72, "72"}, std::tuple{&p128, t128, "128"}}) {
+    a.add({fmt::format("needle.d3_lo_{}", id),
+           fmt::format("d3 window lower end, {} (eq. 10, all admissible β)", t->name), "mm", std::nullopt,
+           to_mm(p->d3_lo), Verdict::kDerived,
+           fmt::format("the chosen d3 = {:g} mm is {:+.2f} mm from it", d3, d3 - to_mm(p->d3_lo)), ""});
+    a.add({fmt::format("needle.d3_hi_{}", id), fmt::format("d3 window upper end, {}", t->name), "mm", std::nullopt,
+           to_mm(p->d3_hi), Verdict::kDerived,
+           fmt::format("the chosen d3 = {:g} mm is {:+.2f} mm from it", d3, to_mm(p->d3_hi) - d3), ""});
+  }
+  const std::size_t fails = c72.checks.failures() + c128.checks.failures();
+  a.add({"needle.failures", fmt::format("failed constraints, the finger on {} + {} (eq. 6–10)", t72->name, t128->name),
+         "", std::nullopt, static_cast<double>(fails), fails ? Verdict::kDiffers : Verdict::kAgrees,
+         fails ? "not met: " + failed_ids(c72, c128) : std::string("every constraint met"),
          "meets all requirements"});
   return a;
 }

@@ -22,6 +22,7 @@
 
 #include "tdk/core/error.hpp"
 
+#include "common/cli.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/io/atomic_file.hpp"
 
@@ -33,33 +34,8 @@ std::string fmt_name(const char* stem, int k) {
   return std::string(stem) + "_" + std::to_string(::getpid()) + "_" + std::to_string(k);
 }
 
-struct CliRun {
-  int rc = -1;
-  std::string out, err;
-};
-
-// Runs `tdk ARGS` through the shell with stdout and stderr captured separately.
-CliRun run_tdk(const std::string& args, const fs::path& cwd = {}) {
-  static int counter = 0;
-  const fs::path errf = fs::temp_directory_path() / fmt_name("tdk_cli_err", ++counter);
-  std::string cmd;
-  if (!cwd.empty()) cmd = "cd '" + cwd.string() + "' && ";
-  cmd += std::string("'") + TDK_CLI_PATH + "' " + args + " 2>'" + errf.string() + "' </dev/null";
-  CliRun r;
-  FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int st = ::pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  std::ifstream e(errf);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  fs::remove(errf);
-  return r;
-}
+using tdk::test::CliRun;
+using tdk::test::run_tdk;
 
 fs::path scratch(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / fmt_name(("tdk_cli_" + name).c_str(), 0);
@@ -274,3 +250,91 @@ TEST(Demo, ACancelledRunThrowsAndWritesNoReport) {
   EXPECT_FALSE(fs::exists(dir / "d" / "report.html"));
   fs::remove_all(dir);
 }
+
+namespace {
+
+// ---- The command line guides: did-you-mean, help, switches, lists, output folders ----
+
+TEST(Cli, UnknownNounVerbOrFlagGetsADidYouMeanAndTheList) {
+  const CliRun verb = run_tdk("cam rnu");
+  EXPECT_EQ(verb.rc, 2);
+  EXPECT_NE(verb.err.find("did you mean 'run'"), std::string::npos) << verb.err;
+  EXPECT_NE(verb.err.find("schedule"), std::string::npos) << "the list of verbs: " << verb.err;
+  const CliRun noun = run_tdk("cma run");
+  EXPECT_EQ(noun.rc, 2);
+  EXPECT_NE(noun.err.find("did you mean 'cam'"), std::string::npos) << noun.err;
+  const CliRun flag = run_tdk("cam run --lift 3");
+  EXPECT_EQ(flag.rc, 2);
+  EXPECT_NE(flag.err.find("did you mean '--lift_mm'"), std::string::npos) << flag.err;
+  const CliRun none = run_tdk("cam");
+  EXPECT_EQ(none.rc, 2);
+  EXPECT_NE(none.err.find("run, schedule, audit"), std::string::npos) << none.err;
+}
+
+TEST(Cli, DidYouMeanRanksThePrefixAndTheNearestFirst) {
+  using tdk::app::did_you_mean;
+  EXPECT_EQ(did_you_mean("lift", {"rise_law", "lift_mm", "outer_diameter_mm"}).front(), "lift_mm");
+  EXPECT_EQ(did_you_mean("rnu", {"run", "schedule", "audit"}).front(), "run");
+  EXPECT_TRUE(did_you_mean("zzzzzz", {"run", "schedule", "audit"}).empty());
+}
+
+TEST(Cli, RootHelpListsEveryNounAndTheGlobalFlags) {
+  const CliRun r = run_tdk("--help");
+  EXPECT_EQ(r.rc, 0);
+  for (const auto& c : tdk::app::registry()) EXPECT_NE(r.out.find(c.name), std::string::npos) << c.name;
+  for (const auto& g : tdk::app::global_flags()) EXPECT_NE(r.out.find("--" + g.name), std::string::npos) << g.name;
+}
+
+TEST(Cli, ASwitchAloneMeansTrueAndNeverTakesTheNextWord) {
+  const fs::path dir = scratch("switch");
+  // --randomize alone is true; the next word stays a flag of its own (before, `--coded --model x`
+  // took `--model`'s neighbour as the study file).
+  const std::string plan = "doe plan --design L4 --factors A,B --json -q --seed 7 ";
+  const CliRun on = run_tdk(plan + "--randomize -o " + (dir / "a").string());
+  ASSERT_EQ(on.rc, 0) << on.err;
+  EXPECT_TRUE(nlohmann::json::parse(on.out)["randomized"].get<bool>());
+  const CliRun off = run_tdk(plan + "--randomize=false -o " + (dir / "b").string());
+  ASSERT_EQ(off.rc, 0) << off.err;
+  EXPECT_FALSE(nlohmann::json::parse(off.out)["randomized"].get<bool>());
+  fs::remove_all(dir);
+}
+
+TEST(Cli, ListFlagsTakeCommasOrATomlArray) {
+  const fs::path dir = scratch("lists");
+  const std::string plan = "doe plan --design box_behnken --factors A,B,C --json -q --randomize=false ";
+  const CliRun commas = run_tdk(plan + "--low 5,45,80 --high 25,55,140 -o " + (dir / "a").string());
+  const CliRun array = run_tdk(plan + "--low '[5,45,80]' --high '[25,55,140]' -o " + (dir / "b").string());
+  ASSERT_EQ(commas.rc, 0) << commas.err;
+  ASSERT_EQ(array.rc, 0) << array.err;
+  EXPECT_EQ(nlohmann::json::parse(commas.out)["run_sheet"], nlohmann::json::parse(array.out)["run_sheet"]);
+  EXPECT_EQ(tdk::app::list_value_to_toml("A, B"), "[\"A\", \"B\"]");
+  EXPECT_EQ(tdk::app::list_value_to_toml("1,-2.5e3"), "[1, -2.5e3]");
+  EXPECT_EQ(tdk::app::list_value_to_toml("[1,2]"), "[1,2]");
+  fs::remove_all(dir);
+}
+
+TEST(Cli, TwoVerbsOnOneStudyWriteTwoFolders) {
+  const fs::path dir = scratch("folders");
+  tdk::io::write_file_atomic(dir / "t.toml", "[steps]\nfrom = [\"cn72\"]\nto = [\"cn50\"]\n");
+  ASSERT_EQ(run_tdk("tray steps t.toml -q", dir).rc, 0);
+  ASSERT_EQ(run_tdk("tray list t.toml -q", dir).rc, 0);
+  EXPECT_TRUE(fs::exists(dir / "out" / "t" / "tray-steps" / "steps.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "t" / "tray-list" / "trays.csv"));
+  const auto steps = nlohmann::json::parse(tdk::test::read_all(dir / "out" / "t" / "tray-steps" / "summary.json"));
+  EXPECT_EQ(steps["capability"], "tray steps");
+  fs::remove_all(dir);
+}
+
+TEST(Cli, AStudyNamedLikeAShellCommandRunsNothingWithPng) {
+  // Before, the PNG writer built a shell command from the output path: this name ran `touch X`.
+  const fs::path dir = scratch("inject");
+  const std::string name = "s'$(touch X)'.toml";
+  tdk::io::write_file_atomic(dir / name, "[steps]\nfrom = [\"cn72\"]\nto = [\"cn50\"]\n");
+  const CliRun r = run_tdk({"tray", "steps", name, "--png", "-q"}, dir);
+  EXPECT_FALSE(fs::exists(dir / "X")) << "a file name was run as a shell command";
+  // rsvg-convert may be missing (exit 1); when it is there, the PNG is written under the odd name.
+  if (r.rc == 0) EXPECT_TRUE(fs::exists(dir / "out" / "s'$(touch X)'" / "tray-steps" / "steps.png"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -2,10 +2,10 @@
 // acceptance figures of design-equations.md from the studies, legacy options, and bad input.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
+#include "common/cli.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/core/error.hpp"
 
@@ -177,15 +177,11 @@ TEST(NeedleCapability, SeedFingerReportsFailuresNotMeetsAllRequirements) {
 
 TEST(Cli, ExitCodesAndJson) {
   const fs::path p = temp_study("cli", "[[schedule]]\nfrom_spacing_mm = 20\nto_spacing_mm = 40\n");
-  const std::string cli = TDK_CLI_PATH;
-  const fs::path out = fs::temp_directory_path() / "tdk_cam_test_cli_out";
-  int rc = std::system((cli + " cam run " + p.string() + " -q -o " + out.string() + " > /dev/null 2>&1").c_str());
-  EXPECT_EQ(WEXITSTATUS(rc), 2);
-  rc = std::system((cli + " needle audit --json -q -o " + out.string() + " > " + (out.string() + ".json")).c_str());
-  EXPECT_EQ(WEXITSTATUS(rc), 0);
-  std::ifstream in(out.string() + ".json");
-  const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j["capability"], "needle audit");
+  const fs::path out = test::scratch_dir("cam_cli");
+  EXPECT_EQ(test::run_tdk({"cam", "run", p.string(), "-q", "-o", out.string()}).rc, 2);
+  const auto r = test::run_tdk({"needle", "audit", "--json", "-q", "-o", out.string()});
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["capability"], "needle audit");
   fs::remove_all(out);
 }
 

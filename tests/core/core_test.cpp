@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "tdk/core/audit.hpp"
 #include "tdk/core/check.hpp"
+#include "tdk/core/text.hpp"
 #include "tdk/core/units.hpp"
 
 TEST(Audit, DifferenceAndVerdict) {
@@ -37,3 +39,39 @@ TEST(Units, ConversionsAreExact) {
   EXPECT_DOUBLE_EQ(tdk::units::to_deg(tdk::units::kPi), 180.0);
   EXPECT_DOUBLE_EQ(15 * tdk::units::r_per_min.to_si, tdk::units::kPi / 2);
 }
+
+namespace tdk {
+namespace {
+
+TEST(Text, FixedNeverPrintsANegativeZeroAndSignedFixedShowsTheSign) {
+  EXPECT_EQ(fixed(-0.001, 2), "0.00");
+  EXPECT_EQ(fixed(-0.0, 2), "0.00");
+  EXPECT_EQ(fixed(-0.006, 2), "-0.01");
+  EXPECT_EQ(signed_fixed(1.2, 2), "+1.20");
+  EXPECT_EQ(signed_fixed(-0.35, 2), "-0.35");
+  EXPECT_EQ(signed_fixed(-0.004, 2), "0.00");
+  EXPECT_EQ(fixed(std::numeric_limits<double>::infinity(), 1), "inf");
+}
+
+TEST(CheckListBrief, NamesEveryFailureWithValueAndBound) {
+  CheckList c;
+  c.add(make_check("a.ok", "fine", "mm", 1.0, 0.0, 2.0));
+  c.add(make_check("b.high", "too high", "deg", 32.01, -INFINITY, 30.0));
+  c.add(make_check("c.inf", "infinite", "MPa", INFINITY, -INFINITY, 60.0));
+  EXPECT_EQ(c.brief(), "1 of 3 requirements met; not met: b.high = 32.01 deg (needs ≤ 30), c.inf = not finite MPa "
+                       "(needs ≤ 60)");
+  CheckList ok;
+  ok.add(make_check("a.ok", "fine", "", 1.0, 0.0, 2.0));
+  EXPECT_EQ(ok.brief("constraints"), "1 of 1 constraints met");
+}
+
+TEST(AuditBrief, ListsTheDifferencesWithTheirSigns) {
+  Audit a;
+  a.add(audit_compare("x.same", "same", "mm", 1.0, 1.0, 0.01, ""));
+  a.add(audit_compare("x.low", "low", "N·mm", 14.76, 12.5, 0.01, ""));
+  a.add(audit_compare("x.high", "high", "", 2.0, 2.5, 0.01, ""));
+  EXPECT_EQ(a.brief(), "1 agree, 2 differ: x.low (paper 14.76, tdk 12.5 N·mm, -2.26), x.high (paper 2, tdk 2.5, +0.5)");
+}
+
+}  // namespace
+}  // namespace tdk

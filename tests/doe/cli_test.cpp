@@ -2,9 +2,6 @@
 // writes nothing.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <fstream>
@@ -13,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
 #include "doe_helpers.hpp"
 
 namespace tdk::doe {
@@ -20,10 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc = -1;
-  std::string out, err;
-};
+using test::CliRun;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p);
@@ -41,16 +36,7 @@ class Cli : public ::testing::Test {
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
-  CliRun tdk(const std::string& args) {
-    const std::string cmd = std::string(TDK_CLI_PATH) + " " + args + " >" + (dir / "stdout").string() + " 2>" +
-                            (dir / "stderr").string();
-    const int st = std::system(cmd.c_str());
-    CliRun r;
-    r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    r.out = slurp(dir / "stdout");
-    r.err = slurp(dir / "stderr");
-    return r;
-  }
+  CliRun tdk(const std::string& args) { return test::run_tdk(args); }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
   fs::path dir;
 };

@@ -90,3 +90,22 @@ TEST(MotionProgram, SamplesIncludeBothEnds) {
 
 }  // namespace
 }  // namespace tdk::kinematics
+
+namespace tdk::kinematics {
+namespace {
+
+TEST(MotionProgram, JointVerdictsDoNotDependOnTheUnits) {
+  // The same programmes in m, mm and km: a jump is judged against the programme's own scale, so
+  // every unit gives the same continuity at every joint.
+  for (double unit : {1.0, 1e-3, 1e3}) {
+    MotionProgram p;
+    p.rise(12.5 * unit, 0.5, MotionLaw::kCycloidal).dwell(0.5).fall(12.5 * unit, 0.5, MotionLaw::kCycloidal);
+    for (const Joint& j : p.joints(Boundary::kRest)) EXPECT_EQ(j.continuity, 2) << unit << ": " << j.text();
+    MotionProgram q;
+    q.rise(12.5 * unit, 0.5, MotionLaw::kUniform);
+    EXPECT_EQ(q.joints(Boundary::kRest).front().continuity, 0) << unit;
+  }
+}
+
+}  // namespace
+}  // namespace tdk::kinematics

@@ -144,3 +144,22 @@ TEST(Needle, AuditListsThePapersFiguresAndFailures) {
 
 }  // namespace
 }  // namespace tdk::tray
+
+namespace tdk::tray {
+namespace {
+
+TEST(Needle, AuditUsesTheFingerItIsGiven) {
+  // α = 15° clears both trays' ridge angles by eq. (7) (12.68° and 13.28°): the margin row agrees
+  // and its reason gives the margins of this finger, not the paper's.
+  Finger f;
+  f.included_angle = units::to_rad(15.0);
+  const Audit a = seed001_needle_audit(f);
+  const AuditRow* m = a.find("needle.included_angle_margin");
+  EXPECT_EQ(m->verdict, Verdict::kAgrees);
+  EXPECT_NEAR(m->computed, 15.0 - 12.68, kHalf2);
+  EXPECT_NE(m->reason.find("α = 15°"), std::string::npos) << m->reason;
+  EXPECT_NE(seed001_needle_audit().find("needle.included_angle_margin")->verdict, Verdict::kAgrees);
+}
+
+}  // namespace
+}  // namespace tdk::tray

@@ -12,27 +12,51 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "tdk/core/audit.hpp"
+#include "tdk/core/check.hpp"
 #include "tdk/core/run.hpp"
+#include "tdk/io/output.hpp"
 #include "tdk/io/study.hpp"
 #include "tdk/report/section.hpp"
 
 namespace tdk::app {
 
-/// A flag of a verb. With `key` set (or `study_key` true), `--name VALUE` overrides that dotted study-file
-/// key; otherwise the value lands in Invocation::options.
-struct FlagSpec {
-  std::string name;        ///< long flag name without dashes, e.g. "model"
+/// A flag of a verb. Declare it with one of the four constructors below (key_flag, list_flag,
+/// switch_flag, option_flag); each capability keeps one table of them per verb.
+struct Flag {
+  enum class Kind {
+    kValue,   ///< `--name VALUE`
+    kList,    ///< `--name a,b,c` or `--name '[a,b,c]'` (a TOML array either way)
+    kSwitch,  ///< `--name` alone means true; `--name=false` means false
+  };
+  std::string name;  ///< long flag name without dashes, e.g. "lift_mm"
   std::string help;
-  std::string key;         ///< dotted study key it overrides; empty: same as `name` when study_key
-  bool study_key = true;   ///< false: a plain option (a path, an action), in Invocation::options
-  bool is_switch = false;  ///< takes no value; sets the key to true (or options[name] = "true")
+  std::string key;   ///< dotted study key it overrides; empty: a plain option in Invocation::options
+  Kind kind = Kind::kValue;
   std::string value_name = "VALUE";
+
+  /// The same flag under another name (only where the study key's last part would be ambiguous).
+  Flag named(std::string flag_name) const;
 };
+
+/// `--<last part of key> VALUE` overrides the study key: key_flag("cam.lift_mm", ..) is --lift_mm.
+Flag key_flag(std::string key, std::string help);
+/// A list-valued study key: `--low 20,10,30` and `--low '[20,10,30]'` both give a TOML array.
+Flag list_flag(std::string key, std::string help);
+/// A yes/no study key: `--coded` alone sets it true, `--coded=false` false.
+Flag switch_flag(std::string key, std::string help);
+/// A plain option that is no study key (a file, a count, an action): `--name VALUE` lands in
+/// Invocation::options[name].
+Flag option_flag(std::string name, std::string help, std::string value_name = "VALUE");
+
+/// Turns a list flag's value into TOML: "20,10,30" -> "[20,10,30]", "A,B" -> "[\"A\",\"B\"]";
+/// a value that already starts with '[' is kept.
+std::string list_value_to_toml(const std::string& value);
 
 /// Everything a verb gets from the command line.
 struct Invocation {
@@ -51,6 +75,13 @@ struct Invocation {
   std::optional<std::string> option(const std::string& name) const;
 };
 
+/// How a verb ended; the registry maps it to the exit code (0, or 3 for the other two).
+enum class Outcome {
+  kOk,
+  kFailsRequirements,  ///< finished; the design fails one of its requirements
+  kNotConverged,       ///< finished; a search or simulation did not converge
+};
+
 /// What a verb returns; the CLI prints `text` (or `json` with --json) and exits with `exit_code`.
 struct VerbResult {
   int exit_code = 0;        ///< 0 ok, 3 finished but not converged / design fails its requirements
@@ -58,16 +89,53 @@ struct VerbResult {
   std::string text;         ///< short human summary
   report::Section section;  ///< this run's part of the report
   std::vector<std::string> files;  ///< files written, relative to out_dir
+  Outcome outcome = Outcome::kOk;  ///< verbs with a body set this; the registry sets exit_code from it
 };
 
+/// A verb's output folder: io::OutputDir with the invocation's CSV (--bom) and PNG (--png) options,
+/// or nothing at all when the invocation writes no files (every call is then a no-op).
+class Output {
+ public:
+  explicit Output(const Invocation& inv);
+  void csv(const std::string& name, const Table& t);
+  void svg(const std::string& name, const std::string& svg);
+  void text(const std::string& name, std::string_view content);
+  void json(const std::string& name, const nlohmann::json& j);
+  /// Files written so far, relative to the folder, in order.
+  const std::vector<std::string>& files() const;
+
+ private:
+  std::optional<io::OutputDir> dir_;
+  bool png_ = false;
+  std::vector<std::string> none_;
+};
+
+/// What a verb's body gets: the invocation, its study (loaded with the overrides applied; the body
+/// reads it and calls finish() before it writes anything) and its output folder.
+struct VerbContext {
+  const Invocation& inv;
+  io::Study study;
+  Output out;
+
+  const RunOptions& run() const { return inv.run; }
+};
+
+/// The body of a verb: parse the spec, run the library, fill the result, write files through
+/// ctx.out. The registry around it times the run, writes summary.json (= the result's json) and
+/// run.json, lists the files and maps the outcome to the exit code.
+using VerbBody = std::function<VerbResult(VerbContext&)>;
+/// A verb that does its own timing and standard files (the older form; being converted to VerbBody).
 using VerbFn = std::function<VerbResult(const Invocation&)>;
 
+// Every member has a default, so a verb is written with designated initializers:
+//   {.name = "run", .help = "...", .flags = cam_flags(), .body = cam_run}
 struct Verb {
-  std::string name;
-  std::string help;
-  std::vector<FlagSpec> flags;
-  VerbFn run;
+  std::string name = {};
+  std::string help = {};
+  std::vector<Flag> flags = {};
+  VerbFn run = {};          ///< the older form; empty when `body` is set
   bool takes_study = true;  ///< a positional STUDY.toml is accepted
+  VerbBody body = {};       ///< the verb skeleton's form (preferred)
 };
 
 /// A built-in study that `tdk demo` runs: verb and study file (relative to examples/).
@@ -105,14 +173,39 @@ VerbResult run_verb(const std::string& capability, const std::string& verb, cons
 /// out_dir/report.html. Returns the summary; exit code 0 when every study ran.
 VerbResult run_demo(const Invocation& inv);
 
-/// Writes summary.json and run.json for a verb, adds them to `r.files`.
+/// Writes summary.json and run.json for a verb, adds them to `r.files` (older-form verbs only; the
+/// skeleton does this for verbs with a body).
 void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st,
                           VerbResult& r, double wall_s);
 
-/// The whole result of an `audit` verb: JSON {"capability", "audit"}, the audit as text, a report section
-/// `section_id` titled `section_title`, audit.csv and the standard files. `t0`: when the verb started.
-VerbResult audit_result(const Invocation& inv, const io::Study& st, const std::string& capability_verb,
-                        const std::string& section_id, const std::string& section_title, const Audit& a,
-                        std::chrono::steady_clock::time_point t0);
+/// The result of an `audit` verb body: JSON {"capability", "audit"}, the audit as text, a report
+/// section `section_id` titled `section_title`, and audit.csv.
+VerbResult audit_result(VerbContext& ctx, const std::string& capability_verb, const std::string& section_id,
+                        const std::string& section_title, const Audit& a);
+
+/// Candidates within a small edit distance of `word` (or that start with it), nearest first: the
+/// "did you mean" of unknown nouns, verbs and flags.
+std::vector<std::string> did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+
+/// A flag every verb takes (-o/--out, --json, --seed, ...): the CLI binds them, the help, the man
+/// page and the shell completions list them.
+struct GlobalFlag {
+  std::string name;        ///< long name without dashes
+  std::string short_name;  ///< one letter or empty
+  std::string help;
+  std::string value_name;  ///< empty: a switch
+};
+const std::vector<GlobalFlag>& global_flags();
+
+/// Checks a command line (the arguments after `tdk`) against the registry before it is parsed:
+/// an unknown noun, verb or long flag gives a message with a did-you-mean and the list to choose
+/// from. Nothing when the line names a known noun, verb and flags (or asks for help or the version).
+std::optional<std::string> check_command_line(const std::vector<std::string>& args);
+
+/// The man page tdk(1) in roff, from the registry and the global flags.
+std::string man_page();
+/// Shell completions (bash; zsh through bashcompinit), from the same definitions.
+std::string bash_completion();
+std::string zsh_completion();
 
 }  // namespace tdk::app

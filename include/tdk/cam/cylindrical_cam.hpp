@@ -49,8 +49,9 @@ std::pair<double, double> spacing_range(const CamGeometry& g);
 kinematics::MotionProgram profile(const CamGeometry& g);
 
 /// Cam angle on the rise where the follower is at s (0 ≤ s ≤ h), rad. For the harmonic law this is
-/// φ = (β/π)·acos(1 − 2s/h), i.e. acos(1 − s/6.25) for the seed; other laws by bisection of the
-/// monotone rise (to 1e-14 of the rise angle).
+/// φ = (β/π)·acos(1 − 2s/h), i.e. acos(1 − s/6.25) for the seed; other laws by bisection on the
+/// lower half of the monotone rise and odd symmetry for the upper half (to about 1e-16 of the rise
+/// angle; s = 0 and s = h give 0 and the rise angle exactly).
 double angle_for_lift(const CamGeometry& g, double s);
 
 /// Pressure angle at cam angle φ and radius r: tan α = |ds/dφ| / r (the follower moves parallel to

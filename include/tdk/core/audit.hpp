@@ -55,6 +55,9 @@ struct Audit {
   Table to_table() const;
   /// Fixed-width text for the terminal.
   std::string to_text() const;
+  /// One line: "46 agree, 2 differ: <id> (paper 14.76, tdk 17.91 N·mm, +3.15), ..." naming every
+  /// difference with its sign.
+  std::string brief() const;
 };
 
 }  // namespace tdk

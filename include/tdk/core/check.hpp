@@ -43,6 +43,9 @@ struct CheckList {
   /// Columns: id, requirement, unit, value, lower, upper, pass, margin, note.
   Table to_table() const;
   std::string to_text() const;
+  /// One line: "6 of 6 requirements met", or "4 of 6 requirements met; not met: <name> = <value>
+  /// <unit> (needs <bound>), ..." naming every failure. `what`: the plural noun ("constraints").
+  std::string brief(const std::string& what = "requirements") const;
 };
 
 }  // namespace tdk

@@ -45,6 +45,10 @@ struct Provenance {
 };
 nlohmann::json to_json(const Provenance& p);
 
+/// Runs a program (found on PATH) with an argument vector, never through a shell; its stdout and
+/// stderr are discarded. Returns its exit status, or -1 when it cannot be started or is killed.
+int run_program(const std::vector<std::string>& argv);
+
 /// Renders SVG text to a PNG file with `rsvg-convert` (Debian librsvg2-bin); `scale` multiplies
 /// the SVG's pixel size. Throws RuntimeError when the program is missing or fails.
 void svg_to_png(const std::string& svg, const std::filesystem::path& png, double scale = 2.0);

@@ -94,7 +94,9 @@ class MotionProgram {
   /// Evaluates at x, clamped to [0, length()]. At a joint the segment after it is used (the
   /// programme's end belongs to the last segment).
   ProgramPoint at(double x) const;
-  /// Continuity at every joint, the start and the end included (joined as `b` says).
+  /// Continuity at every joint, the start and the end included (joined as `b` says). A jump counts
+  /// when it exceeds `tol` times the programme's scale of that quantity (largest |s|, peak |v|,
+  /// peak |a|), so the verdict is the same in any units.
   std::vector<Joint> joints(Boundary b = Boundary::kRest, double tol = 1e-12) const;
   /// `n` ≥ 2 points from 0 to length(), ends included.
   ProgramSamples sample(std::size_t n) const;

@@ -22,6 +22,16 @@ struct Style {
   std::string marker{};        ///< "", "o", "s", "^", "x", "+", "d"
   double marker_size = 4.0;    ///< px (radius)
   double opacity = 1.0;
+
+  // Named styles, so that one kind of line looks the same in every figure.
+  /// A limit or requirement line: red, dashed.
+  static Style limit();
+  /// Reference geometry (walls, outlines): grey, thin.
+  static Style outline();
+  /// Points marked on the data: orange `marker`s of radius `size`, no line.
+  static Style points(std::string marker = "o", double size = 4.5);
+  /// A second reading of a curve (a model beside measurements, a slice): dashed, palette colour.
+  static Style dashed(std::string dash = "5 3");
 };
 
 /// A regular grid of values z(x_i, y_j), stored row-major by y: z[j * x.size() + i].
@@ -73,6 +83,10 @@ enum class LegendPos { kBest, kUpperRight, kUpperLeft, kLowerRight, kLowerLeft, 
 
 class Figure {
  public:
+  Figure() = default;
+  /// The common figure: a title and the two axis labels (each with its unit, "time t (s)").
+  Figure(std::string title, std::string xlabel, std::string ylabel);
+
   std::string title;
   std::string xlabel;  ///< with unit, e.g. "time (s)"
   std::string ylabel;

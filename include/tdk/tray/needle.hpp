@@ -96,8 +96,9 @@ struct NeedleFit {
 /// Checks a finger against a tray. Precondition: t.has_cell_geometry() and tray_problems(t) empty.
 NeedleFit check_needle(const Finger& f, const Tray& t, const NeedleOptions& o = {});
 
-/// The paper's figures for the seed's finger against its 72- and 128-cell trays, next to tdk's
-/// (design-equations.md part 1, rows 11–19).
-Audit seed001_needle_audit();
+/// The paper's figures for a finger against two trays (the paper's 72- and 128-cell trays by
+/// default), next to what tdk computes for them (design-equations.md part 1, rows 11-19). Every
+/// reason is built from the numbers of the finger and trays given.
+Audit seed001_needle_audit(const Finger& f = {}, const Tray* t72 = nullptr, const Tray* t128 = nullptr);
 
 }  // namespace tdk::tray

@@ -1,7 +1,7 @@
 #pragma once
-// Private to the doe capability: the typed specs of `tdk doe plan` and `tdk doe analyze`, read
-// from a study file (keys = long flag names), the data read from CSV, and the audit of a paper's
-// printed figures against the result JSON.
+// The typed spec of an analysis (`tdk doe analyze`), read from a study file (keys = long flag
+// names), the data read from CSV, and the audit of a paper's printed figures (the study's
+// [[paper]] tables, as data) against the result JSON.
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -19,7 +19,7 @@
 #include "tdk/doe/run_sheet.hpp"
 #include "tdk/io/study.hpp"
 
-namespace tdk::app::doe_detail {
+namespace tdk::doe {
 
 /// A figure printed in a paper, compared with the value at `result` (a '/'-separated path into
 /// the result JSON; array entries are found by their name/source/term/factor, or by index).
@@ -86,4 +86,4 @@ Audit make_audit(const std::vector<PaperFigure>& figs, const nlohmann::json& res
 /// JSON number, or null when not finite.
 nlohmann::json num(double v);
 
-}  // namespace tdk::app::doe_detail
+}  // namespace tdk::doe

@@ -1,4 +1,4 @@
-#include "doe_study.hpp"
+#include "tdk/doe/study.hpp"
 
 #include <cmath>
 #include <set>
@@ -8,7 +8,7 @@
 #include "tdk/core/error.hpp"
 #include "tdk/io/csv.hpp"
 
-namespace tdk::app::doe_detail {
+namespace tdk::doe {
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -34,7 +34,7 @@ std::vector<std::string> name_list(io::Section& s, const std::string& key, std::
 
 namespace {
 
-doe::Goal parse_goal_word(const std::string& w, bool& ok) {
+Goal parse_goal_word(const std::string& w, bool& ok) {
   ok = true;
   if (w == "maximize" || w == "max") return doe::Goal::kMaximize;
   if (w == "minimize" || w == "min") return doe::Goal::kMinimize;
@@ -50,7 +50,7 @@ doe::Goal parse_goal_word(const std::string& w, bool& ok) {
 AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<std::string, std::string>& options) {
   AnalyzeSpec s;
   s.title = root.string("title", "");
-  s.method = root.choice("method", {"regression", "range"}, "regression");
+  s.method = root.choice("method", {"regression", "range"}, s.method);
   s.data_name = root.string("data");
   if (!s.data_name.empty()) {
     std::filesystem::path p(s.data_name);
@@ -81,7 +81,7 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
   const std::string model = root.choice("model", {"linear", "2fi", "quadratic"}, "quadratic");
   s.order = model == "linear" ? doe::ModelOrder::kLinear : model == "2fi" ? doe::ModelOrder::kTwoFi : doe::ModelOrder::kQuadratic;
   s.ss = root.choice("ss", {"partial", "sequential"}, "partial") == "partial" ? doe::SsType::kPartial : doe::SsType::kSequential;
-  s.alpha = root.number("alpha", 0.05, io::Bounds::open(0.0, 1.0));
+  s.alpha = root.number("alpha", s.alpha, io::Bounds::open(0.0, 1.0));
   s.pool = name_list(root, "pool", std::vector<std::string>{});
   for (const auto& p : s.pool)
     if (std::find(s.factors.begin(), s.factors.end(), p) == s.factors.end())
@@ -100,8 +100,8 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
   // Optimisation goals: [optimize.<response>] tables, or --goal "Y1=max,Y2=min".
   io::Section opt = root.section("optimize");
   s.optimize = root.has("optimize") || options.count("goal");
-  s.confirmation_runs = static_cast<int>(opt.integer("confirmation_runs", 3, 1, 1000000));
-  s.compare_default_bounds = opt.boolean("compare_default_bounds", false);
+  s.confirmation_runs = static_cast<int>(opt.integer("confirmation_runs", s.confirmation_runs, 1, 1000000));
+  s.compare_default_bounds = opt.boolean("compare_default_bounds", s.compare_default_bounds);
   std::map<std::string, std::string> goal_words;
   if (auto g = options.find("goal"); g != options.end()) {
     std::size_t start = 0;
@@ -133,9 +133,9 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
       g.goal.upper = gs.number("upper", 0.0);
       g.goal.target = gs.number("target", 0.0);
       if (g.goal.goal == doe::Goal::kTarget && !gs.has("target")) gs.problem("target", "a target goal needs `target`");
-      g.goal.weight = gs.number("weight", 1.0, io::Bounds::closed(0.1, 10.0));
+      g.goal.weight = gs.number("weight", g.goal.weight, io::Bounds::closed(0.1, 10.0));
       g.goal.weight_high = gs.number("weight_high", g.goal.weight, io::Bounds::closed(0.1, 10.0));
-      g.goal.importance = static_cast<int>(gs.integer("importance", 3, 1, 5));
+      g.goal.importance = static_cast<int>(gs.integer("importance", g.goal.importance, 1, 5));
       s.goals.push_back(g);
     }
     for (const auto& [r, w] : goal_words)
@@ -320,4 +320,4 @@ Audit make_audit(const std::vector<PaperFigure>& figs, const nlohmann::json& res
   return a;
 }
 
-}  // namespace tdk::app::doe_detail
+}  // namespace tdk::doe
