@@ -94,22 +94,59 @@ void subplex(Problem& pb, const OptimizeOptions& opt, std::vector<double>& x, do
   nlopt_destroy(o);
 }
 
-// Polishes one start: subplex, then restarts of it from its own result with a fresh simplex until
-// D stops rising. A simplex method can stall on the ridge where one d_i saturates (D has a kink
-// there) short of the optimum along the ridge; a new simplex at the stall point walks on (the
-// restart rule of Nelder-Mead practice).
+// A saturated goal: its response sits at the end of its ramp where d = 1 (a maximised response at
+// or above its upper bound, a minimised one at or below its lower bound).
+struct Saturated {
+  const Problem* pb;
+  std::size_t i;
+};
+
+// Constraint of the ridge polish: the saturated response stays saturated (<= 0 when it does).
+double stay_saturated(unsigned n, const double* x, double* grad, void* data) {
+  (void)n;
+  (void)grad;
+  const auto* c = static_cast<const Saturated*>(data);
+  const ResponseGoal& g = (*c->pb->goals)[c->i];
+  const double y = predict(*(*c->pb->models)[c->i], x);
+  return g.goal == Goal::kMaximize ? g.upper - y : y - g.lower;
+}
+
+// Polishes one start. Subplex first; then, when some d_i = 1 and others not, the optimum lies on
+// the ridge where a saturated response just stays saturated, and D has a kink there on which a
+// simplex stalls short of the best point. COBYLA then maximises D along the ridge, with
+// "stays saturated" as constraints (D is smooth on the constrained set); its point is kept only
+// when it is feasible and D rises.
 void polish_start(Problem& pb, const OptimizeOptions& opt, std::vector<double>& x) {
-  const double width = opt.hi - opt.lo;
-  subplex(pb, opt, x, 0.1 * width);
-  double d = overall(pb, x.data());
-  for (int restart = 0; restart < 20; ++restart) {
-    std::vector<double> y = x;
-    subplex(pb, opt, y, 0.01 * width);
-    const double dy = overall(pb, y.data());
-    if (!(dy > d + 1e-15 * std::max(1.0, d))) break;
-    x = y;
-    d = dy;
+  subplex(pb, opt, x, 0.1 * (opt.hi - opt.lo));
+  std::vector<double> ys, ds;
+  const double d0 = overall(pb, x.data(), &ys, &ds);
+  std::vector<Saturated> sat;
+  bool open = false;
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    const Goal g = (*pb.goals)[i].goal;
+    if (g != Goal::kMaximize && g != Goal::kMinimize) continue;
+    if (ds[i] >= 1.0) sat.push_back({&pb, i});
+    else open = true;
   }
+  if (sat.empty() || !open || !(d0 > 0.0)) return;
+  const auto k = static_cast<unsigned>(x.size());
+  nlopt_opt o = nlopt_create(NLOPT_LN_COBYLA, k);
+  std::vector<double> lo(k, opt.lo), hi(k, opt.hi);
+  nlopt_set_lower_bounds(o, lo.data());
+  nlopt_set_upper_bounds(o, hi.data());
+  nlopt_set_max_objective(o, nlopt_objective, &pb);
+  for (auto& c : sat) nlopt_add_inequality_constraint(o, stay_saturated, &c, 0.0);
+  nlopt_set_xtol_abs1(o, opt.xtol);
+  nlopt_set_ftol_rel(o, 1e-14);
+  nlopt_set_maxeval(o, 4000);
+  nlopt_set_initial_step1(o, 0.01 * (opt.hi - opt.lo));
+  std::vector<double> y = x;
+  double f = 0;
+  nlopt_optimize(o, y.data(), &f);
+  nlopt_destroy(o);
+  bool feasible = true;
+  for (auto& c : sat) feasible = feasible && stay_saturated(k, y.data(), nullptr, &c) <= 0.0;
+  if (feasible && overall(pb, y.data()) > d0) x = y;
 }
 
 }  // namespace

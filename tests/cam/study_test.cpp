@@ -48,20 +48,22 @@ TEST(CamStudy, AFullRiseOfEveryLawEndsAtTheRiseAngleWithoutAVelocityJump) {
     const Schedule& sc = r.schedules[0];
     EXPECT_EQ(sc.phi_to, s.geometry.rise_angle) << law;  // exact, not 149.991°
     EXPECT_EQ(sc.phi_from, 0.0) << law;
-    EXPECT_EQ(sc.max_velocity_jump, 0.0) << law;
+    // No velocity jump: at most rounding of the law's S'(1) = 0 (modified sine: 2e-18 m/s).
+    EXPECT_LE(sc.max_velocity_jump, 1e-12 * sc.peaks.v) << law;
     for (const auto& j : sc.joints) EXPECT_GE(j.continuity, 1) << law << ": " << j.text();
   }
 }
 
 TEST(CamStudy, AngleForLiftInvertsTheLawToRoundingEverywhere) {
   // Constant acceleration has a closed-form inverse: u = sqrt(q/2) below 1/2, 1 − sqrt((1 − q)/2)
-  // above. Tolerance 4e-16 of the rise angle: bisection to the last bit of u and one rounding of
-  // 1 − u.
+  // above, with q = s/h and 1 − q = (h − s)/h. Tolerance 4e-16 of the rise angle: bisection to the
+  // last bit of u and one rounding of 1 − u.
   CamGeometry g;
   g.rise_law = kinematics::MotionLaw::kConstantAcceleration;
   for (double q : {1e-9, 0.1, 0.3, 0.5, 0.7, 0.9, 1.0 - 1e-6, 1.0 - 1e-12}) {
-    const double u = q <= 0.5 ? std::sqrt(q / 2.0) : 1.0 - std::sqrt((1.0 - q) / 2.0);
-    EXPECT_NEAR(angle_for_lift(g, q * g.lift) / g.rise_angle, u, 4e-16) << q;
+    const double s = q * g.lift;
+    const double u = s / g.lift <= 0.5 ? std::sqrt(s / g.lift / 2.0) : 1.0 - std::sqrt((g.lift - s) / g.lift / 2.0);
+    EXPECT_NEAR(angle_for_lift(g, s) / g.rise_angle, u, 4e-16) << q;
   }
 }
 
@@ -72,10 +74,12 @@ TEST(CamStudy, TheAuditIsComputedFromTheStudy) {
   EXPECT_NE(cyc.find("cam.pressure_angle_mean")->quantity.find("cycloidal law"), std::string::npos);
   for (const Audit* a : {&paper, &cyc})
     for (const auto& row : a->rows) {
-      if (row.verdict == Verdict::kDiffers)
+      if (row.verdict == Verdict::kDiffers) {
         EXPECT_EQ(row.reason.find("agrees within"), std::string::npos) << row.id << ": " << row.reason;
-      if (row.verdict == Verdict::kAgrees)
+      }
+      if (row.verdict == Verdict::kAgrees) {
         EXPECT_EQ(row.reason.find("differs by"), std::string::npos) << row.id << ": " << row.reason;
+      }
     }
   // Velocity at s = 2.5 mm: the cycloidal law is not the paper's harmonic one, so the row differs
   // and says by how much.
