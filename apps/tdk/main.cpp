@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -105,31 +106,20 @@ std::string root_footer() {
   return s;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::signal(SIGINT, on_sigint);
-  std::signal(SIGTERM, on_sigint);
-
-  CLI::App app{fmt::format("tdk {} — Transplanter Design Kit: design, simulate and test seedling transplanting "
-                           "machines.\nUsage: tdk <noun> <verb> [STUDY.toml] [flags]",
-                           tdk::kVersion)};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string(tdk::kVersion) + " (" + tdk::kGitRevision + ")");
-  app.footer(root_footer());
-  Globals g;
-
-  // What the chosen verb needs, filled by CLI11 callbacks.
-  struct Chosen {
-    std::string cap, verb;
-    std::string study;
-    std::map<std::string, std::string> values;  // value flags: name -> value as typed
-    std::map<const tdk::app::Flag*, std::pair<bool*, CLI::Option*>> switches;  // switch flags of every verb
-    const tdk::app::Verb* spec = nullptr;
-  } chosen;
+// What the chosen verb needs, filled while CLI11 parses.
+struct Chosen {
+  std::string cap, verb;
+  std::string study;
+  std::map<std::string, std::string> values;  // value flags: name -> value as typed
+  std::map<const tdk::app::Flag*, std::pair<bool*, CLI::Option*>> switches;  // switch flags of every verb
+  const tdk::app::Verb* spec = nullptr;
   std::vector<std::unique_ptr<std::string>> storage;
   std::vector<std::unique_ptr<bool>> switch_values;
+  bool demo = false, demo_quick = false;
+};
 
+// One CLI11 subcommand per noun and verb of the registry, each verb with its flag table.
+void add_verbs(CLI::App& app, Globals& g, Chosen& chosen) {
   for (const auto& cap : tdk::app::registry()) {
     CLI::App* noun = app.add_subcommand(cap.name, cap.help);
     noun->require_subcommand(1);
@@ -140,12 +130,12 @@ int main(int argc, char** argv) {
       for (const auto& f : verb.flags) {
         if (f.kind == tdk::app::Flag::Kind::kSwitch) {
           // `--coded` alone is true; `--coded=false` is false. A switch never takes the next word.
-          switch_values.push_back(std::make_unique<bool>(false));
-          bool* b = switch_values.back().get();
+          chosen.switch_values.push_back(std::make_unique<bool>(false));
+          bool* b = chosen.switch_values.back().get();
           chosen.switches[&f] = {b, v->add_flag("--" + f.name, *b, f.help)};
         } else {
-          storage.push_back(std::make_unique<std::string>());
-          v->add_option("--" + f.name, *storage.back(), f.help)
+          chosen.storage.push_back(std::make_unique<std::string>());
+          v->add_option("--" + f.name, *chosen.storage.back(), f.help)
               ->type_name(f.value_name)
               ->each([&chosen, name = f.name](const std::string& s) { chosen.values[name] = s; });
         }
@@ -159,14 +149,55 @@ int main(int argc, char** argv) {
   }
   CLI::App* demo = app.add_subcommand("demo", "Run every built-in study of the three papers and write one HTML report");
   add_globals(*demo, g);
-  bool demo_quick = false;
-  demo->add_flag("--quick", demo_quick,
+  demo->add_flag("--quick", chosen.demo_quick,
                  "Smoke run: every study with cut search budgets and run lengths (same code paths; not the "
                  "studies' results)");
-  bool run_demo = false;
-  demo->callback([&] { run_demo = true; });
+  demo->callback([&chosen] { chosen.demo = true; });
+}
 
-  // The man page and the completions (written at build time, installed by cmake --install).
+// The chosen verb's flags as study-key overrides (then --set, in order) and plain options.
+// Returns false on a --set without '='.
+bool apply_flags(const Chosen& chosen, const Globals& g, tdk::app::Invocation& inv) {
+  for (const auto& f : chosen.spec->flags) {
+    std::string value;
+    if (auto sw = chosen.switches.find(&f); sw != chosen.switches.end()) {
+      if (sw->second.second->count() == 0) continue;
+      value = *sw->second.first ? "true" : "false";
+    } else if (auto it = chosen.values.find(f.name); it != chosen.values.end()) {
+      value = it->second;
+    } else {
+      continue;
+    }
+    if (f.kind == tdk::app::Flag::Kind::kList) value = tdk::app::list_value_to_toml(value);
+    if (!f.key.empty()) inv.overrides.emplace_back(f.key, value);
+    else inv.options[f.name] = value;
+  }
+  for (const auto& s : g.sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::fprintf(stderr, "tdk: --set needs key=value, got '%s'\n", s.c_str());
+      return false;
+    }
+    inv.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return true;
+}
+
+tdk::app::Invocation invocation(const Globals& g) {
+  tdk::app::Invocation inv;
+  inv.json = g.json;
+  inv.png = g.png;
+  inv.bom = g.bom;
+  inv.verbosity = g.quiet ? -1 : g.verbose;
+  inv.run.seed = g.seed;
+  inv.run.threads = g.threads;
+  inv.run.cancel = &g_cancel;
+  inv.run.progress = make_progress(g.progress, g.quiet);
+  return inv;
+}
+
+// `tdk --man` and `tdk --completion bash|zsh` (written at build time, installed by cmake --install).
+std::optional<int> print_docs(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--man") {
     std::cout << tdk::app::man_page();
     return 0;
@@ -180,59 +211,26 @@ int main(int argc, char** argv) {
     std::cout << (shell == "bash" ? tdk::app::bash_completion() : tdk::app::zsh_completion());
     return 0;
   }
-  // Unknown nouns, verbs and flags: a did-you-mean and the list, before CLI11's own messages.
-  if (const auto problem = tdk::app::check_command_line(std::vector<std::string>(argv + 1, argv + argc))) {
-    std::fprintf(stderr, "tdk: %s\n", problem->c_str());
-    return 2;
-  }
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  }
+  return std::nullopt;
+}
 
-  tdk::app::Invocation inv;
-  inv.json = g.json;
-  inv.png = g.png;
-  inv.bom = g.bom;
-  inv.verbosity = g.quiet ? -1 : g.verbose;
-  inv.run.seed = g.seed;
-  inv.run.threads = g.threads;
-  inv.run.cancel = &g_cancel;
-  inv.run.progress = make_progress(g.progress, g.quiet);
+// Ends an unfinished progress bar line so that what follows starts on its own line.
+void close_bar() {
+  if (g_bar_open.exchange(false)) std::fprintf(stderr, "\n");
+}
 
-  // Ends an unfinished progress bar line so that what follows starts on its own line.
-  auto close_bar = [] {
-    if (g_bar_open.exchange(false)) std::fprintf(stderr, "\n");
-  };
+// Runs what was chosen and prints it; maps errors to exit codes.
+int run(const Chosen& chosen, const Globals& g) {
+  tdk::app::Invocation inv = invocation(g);
   try {
     tdk::app::VerbResult r;
-    if (run_demo) {
+    if (chosen.demo) {
       inv.out_dir = g.out.empty() ? std::filesystem::path("out/demo") : std::filesystem::path(g.out);
-      inv.quick = demo_quick;
+      inv.quick = chosen.demo_quick;
       r = tdk::app::run_demo(inv);
     } else {
       if (!chosen.study.empty()) inv.study = chosen.study;
-      for (const auto& f : chosen.spec->flags) {
-        std::string value;
-        if (auto sw = chosen.switches.find(&f); sw != chosen.switches.end()) {
-          if (sw->second.second->count() == 0) continue;
-          value = *sw->second.first ? "true" : "false";
-        } else if (auto it = chosen.values.find(f.name); it != chosen.values.end()) value = it->second;
-        else continue;
-        if (f.kind == tdk::app::Flag::Kind::kList) value = tdk::app::list_value_to_toml(value);
-        if (!f.key.empty()) inv.overrides.emplace_back(f.key, value);
-        else inv.options[f.name] = value;
-      }
-      for (const auto& s : g.sets) {
-        const auto eq = s.find('=');
-        if (eq == std::string::npos || eq == 0) {
-          std::fprintf(stderr, "tdk: --set needs key=value, got '%s'\n", s.c_str());
-          return 2;
-        }
-        inv.overrides.emplace_back(s.substr(0, eq), s.substr(eq + 1));
-      }
+      if (!apply_flags(chosen, g, inv)) return 2;
       // Default out/<study>/<noun>-<verb>/: two verbs on one study never overwrite each other's files.
       const std::string stem = inv.study ? inv.study->stem().string() : chosen.cap;
       inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / (chosen.cap + "-" + chosen.verb)
@@ -259,4 +257,34 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "tdk: error: %s\n", e.what());
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_sigint);
+  std::signal(SIGTERM, on_sigint);
+  if (const auto rc = print_docs(argc, argv)) return *rc;
+  // Unknown nouns, verbs and flags: a did-you-mean and the list, before CLI11's own messages.
+  if (const auto problem = tdk::app::check_command_line(std::vector<std::string>(argv + 1, argv + argc))) {
+    std::fprintf(stderr, "tdk: %s\n", problem->c_str());
+    return 2;
+  }
+
+  CLI::App app{fmt::format("tdk {} — Transplanter Design Kit: design, simulate and test seedling transplanting "
+                           "machines.\nUsage: tdk <noun> <verb> [STUDY.toml] [flags]",
+                           tdk::kVersion)};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(tdk::kVersion) + " (" + tdk::kGitRevision + ")");
+  app.footer(root_footer());
+  Globals g;
+  Chosen chosen;
+  add_verbs(app, g, chosen);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  return run(chosen, g);
 }

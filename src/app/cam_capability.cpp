@@ -46,7 +46,7 @@ Table schedule_table(const cam::Schedule& s, const cam::CamGeometry& g) {
   return t;
 }
 
-// Fig. 4 of the seed: eq. (1) over x, with its slope.
+// Fig. 4 of the seed: seed 001, eq. (1) over x, with its slope.
 plot::Figure profile_figure(const CamSpec& c, const CamRun& r) {
   plot::Figure f("Groove profile (the cam end-effector paper, eq. 1, Fig. 4)", "cam angle φ (deg)", "follower displacement s (mm)");
   std::vector<double> x, y;
@@ -182,88 +182,107 @@ Table forces_table(const CamSpec& c, const CamRun& r) {
   return t;
 }
 
-VerbResult cam_verb(VerbContext& ctx, bool schedule_only) {
-  io::Study& st = ctx.study;
-  CamSpec c = cam::parse_spec(st);
-  st.finish();
-  if (schedule_only && c.schedules.empty())
-    throw InputError(Problem{st.file(), 0, 0, "schedule", "no [[schedule]] in the study", "add a [[schedule]] table"});
-  const CamRun r = cam::run(c);
-  const auto& g = c.geometry;
+Table schedules_table(const CamRun& r) {
+  Table t({"schedule", "from_mm", "to_mm", "s_from_mm", "s_to_mm", "phi_from_deg", "phi_to_deg", "move_s",
+           "peak_v_mm_per_s", "peak_a_m_per_s2", "v_jump_mm_per_s"});
+  for (const auto& s : r.schedules)
+    t.add_row({s.spec.name, to_mm(s.spec.from_spacing), to_mm(s.spec.to_spacing), to_mm(s.s_from), to_mm(s.s_to),
+               to_deg(s.phi_from), to_deg(s.phi_to), s.move_time, to_mm(s.peaks.v), s.peaks.a, to_mm(s.max_velocity_jump)});
+  return t;
+}
 
+Table profile_table(const cam::GrooveCurves& cv) {
+  Table t({"phi_deg", "s_mm", "x_mean_mm", "x_outer_mm", "x_inner_mm", "pressure_angle_mean_deg",
+           "pressure_angle_outer_deg", "pressure_angle_inner_deg"});
+  for (std::size_t i = 0; i < cv.phi.size(); ++i)
+    t.add_row({to_deg(cv.phi[i]), to_mm(cv.s[i]), to_mm(cv.x_mean[i]), to_mm(cv.x_outer[i]), to_mm(cv.x_inner[i]),
+               to_deg(cv.alpha_mean[i]), to_deg(cv.alpha_outer[i]), to_deg(cv.alpha_inner[i])});
+  return t;
+}
+
+// The groove for CAD: centreline, walls and edges developed flat, and the 3-D centreline.
+std::string groove_dxf(const cam::GrooveCurves& cv) {
+  io::DxfWriter dxf;
+  dxf.layer("CENTRELINE_MEAN", 1).layer("GROOVE_WALLS", 7).layer("EDGE_OUTER", 5).layer("EDGE_INNER", 3);
+  dxf.layer("CENTRELINE_3D", 6);
+  dxf.polyline("CENTRELINE_MEAN", cv.x_mean, cv.s);
+  dxf.polyline("GROOVE_WALLS", cv.wall_x_lo, cv.wall_y_lo);
+  dxf.polyline("GROOVE_WALLS", cv.wall_x_hi, cv.wall_y_hi);
+  dxf.polyline("EDGE_OUTER", cv.x_outer, cv.s);
+  dxf.polyline("EDGE_INNER", cv.x_inner, cv.s);
+  dxf.polyline("CENTRELINE_3D", cv.cx, cv.cy, cv.cz);
+  return dxf.str();
+}
+
+// The figures of a cam run, each once (they go to the report and to files).
+struct CamFigures {
+  std::string profile, developed, pressure, displacement, velocity;
+};
+
+CamFigures cam_figures(const CamSpec& c, const CamRun& r) {
+  const auto [fs, fv] = schedule_figures(r);
+  return {profile_figure(c, r).svg(), developed_figure(c, r).svg(), pressure_figure(c, r).svg(), fs.svg(), fv.svg()};
+}
+
+report::Section cam_section(const CamSpec& c, const CamRun& r, const CamFigures& f, bool schedule_only) {
+  const auto& g = c.geometry;
+  report::Section sec(schedule_only ? "cam_schedule" : "cam_run",
+                      schedule_only ? "Spacing schedules" : "Cylindrical cam: geometry, schedules, forces and stress");
+  sec.headline({{"mean radius", fmt::format("{:.2f} mm", to_mm(cam::mean_radius(g)))},
+                {"max pressure angle at r_m", fmt::format("{:.2f}° (limit {:.0f}°)", to_deg(r.alpha[0].angle),
+                                                         to_deg(g.pressure_angle_limit))}});
+  if (!schedule_only) {
+    sec.figure(f.profile, "Groove profile s(φ) of eq. (1), with the schedules' start and end points");
+    sec.figure(f.developed, "The groove developed flat at the mean radius (also in groove.dxf)");
+    sec.figure(f.pressure, "Pressure angle at the mean, outer and inner radius against the limit");
+  }
+  if (!r.schedules.empty()) {
+    sec.figure(f.displacement, "Follower displacement against time at the cam speed, with dwells");
+    sec.figure(f.velocity, "Follower velocity: the drive starts and stops at full speed, so v jumps");
+    sec.table(schedules_table(r), "Schedules: follower positions, cam angles φ, times and velocity jumps", 5);
+  }
+  if (!schedule_only) sec.table(forces_table(c, r), "Forces, torque and contact stress (eq. 2–4; Hertz point contact)", 5);
+  sec.checks(r.checks, "Design limits");
+  return sec;
+}
+
+void cam_files(const CamSpec& c, const CamRun& r, const CamFigures& f, bool schedule_only, Output& o) {
+  for (std::size_t i = 0; i < r.schedules.size(); ++i)
+    o.csv(fmt::format("schedule_{}.csv", slug(r.schedules[i].spec.name, i)), schedule_table(r.schedules[i], c.geometry));
+  if (!r.schedules.empty()) {
+    o.svg("schedule_displacement.svg", f.displacement);
+    o.svg("schedule_velocity.svg", f.velocity);
+  }
+  if (!schedule_only) {
+    const auto& cv = r.curves;
+    o.csv("profile.csv", profile_table(cv));
+    Table c3({"x_mm", "y_mm", "z_mm"});
+    for (std::size_t i = 0; i < cv.phi.size(); ++i) c3.add_row({to_mm(cv.cx[i]), to_mm(cv.cy[i]), to_mm(cv.cz[i])});
+    o.csv("groove_centreline_3d.csv", c3);
+    o.text("groove_centreline_3d.xyz", io::xyz_text(cv.cx, cv.cy, cv.cz, true));
+    o.text("groove.dxf", groove_dxf(cv));
+    o.svg("profile.svg", f.profile);
+    o.svg("groove_developed.svg", f.developed);
+    o.svg("pressure_angle.svg", f.pressure);
+    o.csv("forces.csv", forces_table(c, r));
+  }
+  o.csv("checks.csv", r.checks.to_table());
+}
+
+VerbResult cam_verb(VerbContext& ctx, bool schedule_only) {
+  const CamSpec c = cam::parse_spec(ctx.study);
+  ctx.study.finish();
+  if (schedule_only && c.schedules.empty())
+    throw InputError(
+        Problem{ctx.study.file(), 0, 0, "schedule", "no [[schedule]] in the study", "add a [[schedule]] table"});
+  const CamRun r = cam::run(c);
+  const CamFigures figs = cam_figures(c, r);
   VerbResult out;
   out.json = cam::to_json(c, r, !schedule_only);
   out.json["capability"] = schedule_only ? "cam schedule" : "cam run";
   out.text = cam::summary_text(c, r, !schedule_only);
-
-  // Report section.
-  report::Section& sec = out.section;
-  sec = report::Section(schedule_only ? "cam_schedule" : "cam_run",
-                        schedule_only ? "Spacing schedules" : "Cylindrical cam: geometry, schedules, forces and stress");
-  sec.headline({{"mean radius", fmt::format("{:.2f} mm", to_mm(cam::mean_radius(g)))},
-                {"max pressure angle at r_m", fmt::format("{:.2f}° (limit {:.0f}°)", to_deg(r.alpha[0].angle),
-                                                         to_deg(g.pressure_angle_limit))}});
-  const auto [fs, fv] = schedule_figures(r);
-  const plot::Figure fp = profile_figure(c, r), fd = developed_figure(c, r), fa = pressure_figure(c, r);
-  if (!schedule_only) {
-    sec.figure(fp.svg(), "Groove profile s(φ) of eq. (1), with the schedules' start and end points");
-    sec.figure(fd.svg(), "The groove developed flat at the mean radius (also in groove.dxf)");
-    sec.figure(fa.svg(), "Pressure angle at the mean, outer and inner radius against the limit");
-  }
-  if (!r.schedules.empty()) {
-    sec.figure(fs.svg(), "Follower displacement against time at the cam speed, with dwells");
-    sec.figure(fv.svg(), "Follower velocity: the drive starts and stops at full speed, so v jumps");
-    Table st_tab({"schedule", "from_mm", "to_mm", "s_from_mm", "s_to_mm", "phi_from_deg", "phi_to_deg", "move_s",
-                  "peak_v_mm_per_s", "peak_a_m_per_s2", "v_jump_mm_per_s"});
-    for (const auto& s : r.schedules)
-      st_tab.add_row({s.spec.name, to_mm(s.spec.from_spacing), to_mm(s.spec.to_spacing), to_mm(s.s_from), to_mm(s.s_to),
-                      to_deg(s.phi_from), to_deg(s.phi_to), s.move_time, to_mm(s.peaks.v), s.peaks.a,
-                      to_mm(s.max_velocity_jump)});
-    sec.table(st_tab, "Schedules: follower positions, cam angles φ, times and velocity jumps", 5);
-  }
-  const Table ft = forces_table(c, r);
-  if (!schedule_only) sec.table(ft, "Forces, torque and contact stress (eq. 2–4; Hertz point contact)", 5);
-  sec.checks(r.checks, "Design limits");
-
-  // Files.
-  {
-    Output& o = ctx.out;
-    for (std::size_t i = 0; i < r.schedules.size(); ++i)
-      o.csv(fmt::format("schedule_{}.csv", slug(r.schedules[i].spec.name, i)),
-                  schedule_table(r.schedules[i], g));
-    if (!r.schedules.empty()) {
-      o.svg("schedule_displacement.svg", fs.svg());
-      o.svg("schedule_velocity.svg", fv.svg());
-    }
-    if (!schedule_only) {
-      Table pt({"phi_deg", "s_mm", "x_mean_mm", "x_outer_mm", "x_inner_mm", "pressure_angle_mean_deg",
-                "pressure_angle_outer_deg", "pressure_angle_inner_deg"});
-      const auto& cv = r.curves;
-      for (std::size_t i = 0; i < cv.phi.size(); ++i)
-        pt.add_row({to_deg(cv.phi[i]), to_mm(cv.s[i]), to_mm(cv.x_mean[i]), to_mm(cv.x_outer[i]), to_mm(cv.x_inner[i]),
-                    to_deg(cv.alpha_mean[i]), to_deg(cv.alpha_outer[i]), to_deg(cv.alpha_inner[i])});
-      o.csv("profile.csv", pt);
-      Table c3({"x_mm", "y_mm", "z_mm"});
-      for (std::size_t i = 0; i < cv.phi.size(); ++i) c3.add_row({to_mm(cv.cx[i]), to_mm(cv.cy[i]), to_mm(cv.cz[i])});
-      o.csv("groove_centreline_3d.csv", c3);
-      o.text("groove_centreline_3d.xyz", io::xyz_text(cv.cx, cv.cy, cv.cz, true));
-      io::DxfWriter dxf;
-      dxf.layer("CENTRELINE_MEAN", 1).layer("GROOVE_WALLS", 7).layer("EDGE_OUTER", 5).layer("EDGE_INNER", 3);
-      dxf.layer("CENTRELINE_3D", 6);
-      dxf.polyline("CENTRELINE_MEAN", cv.x_mean, cv.s);
-      dxf.polyline("GROOVE_WALLS", cv.wall_x_lo, cv.wall_y_lo);
-      dxf.polyline("GROOVE_WALLS", cv.wall_x_hi, cv.wall_y_hi);
-      dxf.polyline("EDGE_OUTER", cv.x_outer, cv.s);
-      dxf.polyline("EDGE_INNER", cv.x_inner, cv.s);
-      dxf.polyline("CENTRELINE_3D", cv.cx, cv.cy, cv.cz);
-      o.text("groove.dxf", dxf.str());
-      o.svg("profile.svg", fp.svg());
-      o.svg("groove_developed.svg", fd.svg());
-      o.svg("pressure_angle.svg", fa.svg());
-      o.csv("forces.csv", ft);
-    }
-    o.csv("checks.csv", r.checks.to_table());
-  }
+  out.section = cam_section(c, r, figs, schedule_only);
+  cam_files(c, r, figs, schedule_only, ctx.out);
   out.outcome = r.checks.all_pass() ? Outcome::kOk : Outcome::kFailsRequirements;
   return out;
 }

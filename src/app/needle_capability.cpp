@@ -1,4 +1,4 @@
-// `tdk needle`: the seedling-picking finger of seed 001 against tray cells (eq. 6–10).
+// `tdk needle`: the seedling-picking finger of seed 001 against tray cells (seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)).
 #include <cmath>
 
 #include <fmt/format.h>
@@ -51,76 +51,89 @@ NeedleStudy parse_needle_study(io::Study& st, bool family) {
   return n;
 }
 
-VerbResult needle_verb(VerbContext& ctx, bool family) {
-  io::Study& st = ctx.study;
-  NeedleStudy n = parse_needle_study(st, family);
-  st.finish();
-  // Re-point at the study's own trays (the vector was moved into `n`): find by name.
-  std::vector<tray::NeedleFit> fits;
-  for (const tray::Tray* t : n.trays) fits.push_back(tray::check_needle(n.finger, *tray::find_tray(t->name, n.user), n.options));
+json fit_json(const tray::NeedleFit& f, bool ok) {
+  return {{"tray", f.tray},
+                   {"fits", ok},
+                   {"ridge_angle_deg", to_deg(f.theta)},
+                   {"ridge_angle_eq7_deg", to_deg(f.theta_computed)},
+                   {"beta_deg", to_deg(f.beta)},
+                   {"beta_min_deg", to_deg(f.range.beta_min)},
+                   {"beta_max_deg", to_deg(f.range.beta_max)},
+                   {"l_AC_mm", to_mm(f.range.l_AC)},
+                   {"tip_opening_mm", to_mm(f.tip_opening)},
+                   {"alpha_for_tip_deg", to_deg(f.alpha_for_tip)},
+                   {"wall_contact_depth_mm", std::isfinite(f.wall_contact_depth) ? json(to_mm(f.wall_contact_depth))
+                                                                                  : json(nullptr)},
+                   {"length_limit_mm", to_mm(f.length_limit)},
+                   {"d3_window_mm", {to_mm(f.d3_lo), to_mm(f.d3_hi)}},
+                   {"d3_window_at_beta_mm", {to_mm(f.d3_lo_beta), to_mm(f.d3_hi_beta)}},
+                   {"checks", f.checks.to_json()}};
+}
 
-  VerbResult out;
+// Every constraint of every tray, as one table, one check list (ids "<tray>.<id>") and one fit row per tray.
+struct NeedleTables {
+  Table constraints = Table({"tray", "id", "requirement", "unit", "value", "lower", "upper", "pass", "margin", "note"});
+  Table fit = Table({"tray", "fits", "failures", "theta_deg", "beta_min_deg", "beta_max_deg", "tip_opening_mm",
+                     "length_limit_mm", "d3_lo_mm", "d3_hi_mm"});
   CheckList all;
-  Table t({"tray", "id", "requirement", "unit", "value", "lower", "upper", "pass", "margin", "note"});
-  Table fit({"tray", "fits", "failures", "theta_deg", "beta_min_deg", "beta_max_deg", "tip_opening_mm",
-             "length_limit_mm", "d3_lo_mm", "d3_hi_mm"});
   json trays = json::array();
   std::size_t fitting = 0;
+};
+
+NeedleTables needle_tables(const std::vector<tray::NeedleFit>& fits) {
+  NeedleTables n;
   for (const auto& f : fits) {
     std::string failed;
     for (const auto& c : f.checks.checks) {
-      t.add_row({f.tray, c.id, c.name, c.unit, c.value, c.lower, c.upper, std::string(c.pass ? "pass" : "FAIL"), c.margin,
-                 c.note});
+      n.constraints.add_row({f.tray, c.id, c.name, c.unit, c.value, c.lower, c.upper,
+                             std::string(c.pass ? "pass" : "FAIL"), c.margin, c.note});
       Check cc = c;
       cc.id = f.tray + "." + c.id;
       cc.name = f.tray + ": " + c.name;
-      all.add(cc);
+      n.all.add(cc);
       if (!c.pass) failed += (failed.empty() ? "" : ", ") + c.id.substr(7);
     }
     const bool ok = f.checks.all_pass();
-    fitting += ok;
-    fit.add_row({f.tray, std::string(ok ? "yes" : "no"), failed, to_deg(f.theta), to_deg(f.range.beta_min),
-                 to_deg(f.range.beta_max), to_mm(f.tip_opening), to_mm(f.length_limit), to_mm(f.d3_lo), to_mm(f.d3_hi)});
-    trays.push_back({{"tray", f.tray},
-                     {"fits", ok},
-                     {"ridge_angle_deg", to_deg(f.theta)},
-                     {"ridge_angle_eq7_deg", to_deg(f.theta_computed)},
-                     {"beta_deg", to_deg(f.beta)},
-                     {"beta_min_deg", to_deg(f.range.beta_min)},
-                     {"beta_max_deg", to_deg(f.range.beta_max)},
-                     {"l_AC_mm", to_mm(f.range.l_AC)},
-                     {"tip_opening_mm", to_mm(f.tip_opening)},
-                     {"alpha_for_tip_deg", to_deg(f.alpha_for_tip)},
-                     {"wall_contact_depth_mm", std::isfinite(f.wall_contact_depth) ? json(to_mm(f.wall_contact_depth))
-                                                                                    : json(nullptr)},
-                     {"length_limit_mm", to_mm(f.length_limit)},
-                     {"d3_window_mm", {to_mm(f.d3_lo), to_mm(f.d3_hi)}},
-                     {"d3_window_at_beta_mm", {to_mm(f.d3_lo_beta), to_mm(f.d3_hi_beta)}},
-                     {"checks", f.checks.to_json()}});
+    n.fitting += ok;
+    n.fit.add_row({f.tray, std::string(ok ? "yes" : "no"), failed, to_deg(f.theta), to_deg(f.range.beta_min),
+                   to_deg(f.range.beta_max), to_mm(f.tip_opening), to_mm(f.length_limit), to_mm(f.d3_lo), to_mm(f.d3_hi)});
+    n.trays.push_back(fit_json(f, ok));
   }
+  return n;
+}
+
+VerbResult needle_verb(VerbContext& ctx, bool family) {
+  NeedleStudy n = parse_needle_study(ctx.study, family);
+  ctx.study.finish();
+  // Re-point at the study's own trays (the vector was moved into `n`): find by name.
+  std::vector<tray::NeedleFit> fits;
+  for (const tray::Tray* t : n.trays) fits.push_back(tray::check_needle(n.finger, *tray::find_tray(t->name, n.user), n.options));
+  const NeedleTables tb = needle_tables(fits);
+
+  VerbResult out;
   out.json = {{"capability", family ? "needle fit" : "needle check"},
               {"entry_angle_from", tray::to_string(n.finger.convention)},
-              {"trays", trays},
-              {"fitting", fitting},
-              {"pass", all.all_pass()}};
+              {"trays", tb.trays},
+              {"fitting", tb.fitting},
+              {"pass", tb.all.all_pass()}};
   out.text = fmt::format("finger d1 = {:.1f} mm, α = {:.1f}°, entry {:.1f}° from the {}, d3 = {:.1f} mm, ε = {:.1f} mm\n",
                          to_mm(n.finger.root_opening), to_deg(n.finger.included_angle), to_deg(n.finger.entry_angle),
                          tray::to_string(n.finger.convention), to_mm(n.finger.needle_spacing),
                          to_mm(n.finger.edge_distance));
   if (family) {
     for (const auto& f : fits) out.text += fmt::format("  {:<14} {}\n", f.tray, f.checks.all_pass() ? "fits" : "does not fit");
-    out.text += fmt::format("fits {} of {} trays", fitting, fits.size());
+    out.text += fmt::format("fits {} of {} trays", tb.fitting, fits.size());
   } else {
     for (const auto& f : fits) out.text += f.tray + ":\n" + f.checks.to_text();
-    out.text += all.brief("constraints");
+    out.text += tb.all.brief("constraints");
   }
   out.section = report::Section(family ? "needle_fit" : "needle_check",
                                 family ? "Which trays the finger fits" : "Finger and needles against the cells");
-  out.section.table(fit, "Fit per tray (θ, β range from the horizontal, eq. 9 and 10 bounds)", 5);
-  if (!family) out.section.checks(all, "Constraints of eq. (6)–(10), each with its margin");
-  ctx.out.csv("constraints.csv", t);
-  ctx.out.csv("fit.csv", fit);
-  out.outcome = all.all_pass() ? Outcome::kOk : Outcome::kFailsRequirements;
+  out.section.table(tb.fit, "Fit per tray (θ, β range from the horizontal, eq. 9 and 10 bounds)", 5);
+  if (!family) out.section.checks(tb.all, "Constraints of eq. (6)–(10), each with its margin");
+  ctx.out.csv("constraints.csv", tb.constraints);
+  ctx.out.csv("fit.csv", tb.fit);
+  out.outcome = tb.all.all_pass() ? Outcome::kOk : Outcome::kFailsRequirements;
   return out;
 }
 

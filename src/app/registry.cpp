@@ -310,6 +310,22 @@ std::optional<std::string> check_command_line(const std::vector<std::string>& ar
   return std::nullopt;
 }
 
+namespace {
+
+std::string demo_report(const std::vector<report::Section>& sections, std::size_t studies, double wall, bool quick) {
+  return report::render_html(
+      sections, "tdk demo: the built-in studies of the three papers",
+      fmt::format("Transplanter Design Kit {}. Every figure below was computed by tdk from the study files in "
+                  "examples/; where a paper's printed figure does not follow from its own equations, the audit "
+                  "tables say so and by how much. {} studies, {:.1f} s.{}",
+                  kVersion, studies, wall,
+                  quick ? " QUICK RUN (tdk demo --quick): search budgets and run lengths were cut for a smoke "
+                          "test; the figures are not the built-in studies' results."
+                        : ""));
+}
+
+}  // namespace
+
 VerbResult run_demo(const Invocation& inv) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
@@ -356,15 +372,7 @@ VerbResult run_demo(const Invocation& inv) {
   if (inv.run.cancelled()) throw Cancelled();
   inv.run.report(1.0, "report");
   const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-  const std::string html = report::render_html(
-      sections, "tdk demo: the built-in studies of the three papers",
-      fmt::format("Transplanter Design Kit {}. Every figure below was computed by tdk from the study files in "
-                  "examples/; where a paper's printed figure does not follow from its own equations, the audit "
-                  "tables say so and by how much. {} studies, {:.1f} s.{}",
-                  kVersion, done, wall,
-                  inv.quick ? " QUICK RUN (tdk demo --quick): search budgets and run lengths were cut for a smoke "
-                              "test; the figures are not the built-in studies' results."
-                            : ""));
+  const std::string html = demo_report(sections, done, wall, inv.quick);
   io::OutputDir out(inv.out_dir);
   out.write_text("report.html", html);
   all.json = {{"report", (inv.out_dir / "report.html").string()}, {"studies", studies}, {"failures", failures},

@@ -67,8 +67,8 @@ std::string agreement(const PaperFigure& f, double computed, const std::string& 
   const double d = computed - f.value;
   const double tol = f.relative ? f.tolerance * std::fabs(f.value) : f.tolerance;
   const std::string tol_text = f.relative ? fmt::format("{:g} %", 100.0 * f.tolerance) : fmt::format("{:g}{}{}", tol, unit.empty() ? "" : " ", unit);
-  const std::string diff = f.relative ? fmt::format("{:+.1f} %", 100.0 * d / std::fabs(f.value))
-                                      : fmt::format("{:+.3g}{}{}", d, unit.empty() ? "" : " ", unit);
+  const std::string diff = f.relative ? signed_fixed(100.0 * d / std::fabs(f.value), 1) + " %"
+                                      : signed_general(d, 3) + (unit.empty() ? "" : " ") + unit;
   if (std::fabs(d) <= tol) return fmt::format("agrees within {} ({}): {}", tol_text, f.why, diff);
   return fmt::format("differs by {}, more than the {} that {} allows", diff, tol_text, f.why);
 }
@@ -102,7 +102,7 @@ Audit seed001_cam_audit(const CamSpec& spec) {
   const double rm = mean_radius(g);
   const auto prof = profile(g);
 
-  // Geometry and eq. (1).
+  // Geometry and seed 001, eq. (1).
   a.add(compare("cam.mean_radius", "mean radius r_m = D/2 − depth/2", "mm", to_mm(rm),
                 fmt::format("{:.4g} − {:.4g} mm; x in eq. (1) is arc length at r_m", to_mm(outer_radius(g)),
                             to_mm(0.5 * g.groove_depth))));
@@ -117,7 +117,7 @@ Audit seed001_cam_audit(const CamSpec& spec) {
                 fmt::format("γ = arctan {:.4g} = {:.2f}°; {} (forces.slope_angle = \"legacy_arcsin\")", k,
                             to_deg(std::atan(k)), arcsin)));
 
-  // Eq. (3)-(4) at the paper's γ = 38.7°, then at the profile's γ.
+  // seed 001, eq. (3); seed 001, eq. (4) at the paper's γ = 38.7°, then at the profile's γ.
   ForceInputs f0 = in;
   f0.acceleration = 0.0;
   const double gamma_paper = to_rad(figure("cam.slope_angle").value);

@@ -171,7 +171,7 @@ CamRun run(const CamSpec& c) {
     r.acceleration_source = "peak of the cam law at the cam speed (velocity jumps at starts not included)";
   }
 
-  // Forces, eq. (2)-(4), at the steepest point of the profile.
+  // Forces, seed 001, eq. (2); seed 001, eq. (3); seed 001, eq. (4), at the steepest point of the profile.
   r.slope = std::tan(r.alpha[0].angle);
   ForceInputs fi = c.forces;
   fi.acceleration = c.inertia ? r.acceleration : 0.0;

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tdk/core/text.hpp"
+
 namespace tdk {
 
 const char* to_string(Verdict v) {
@@ -91,7 +93,7 @@ std::string Audit::to_text() const {
                               count(Verdict::kAgrees), count(Verdict::kDiffers));
   for (const auto& r : rows) {
     std::string paper = r.paper ? fmt::format("{:.6g}", *r.paper) : (r.paper_text.empty() ? "-" : r.paper_text);
-    std::string diff = r.paper ? fmt::format("{:+.4g}", r.difference()) : "";
+    std::string diff = r.paper ? signed_general(r.difference(), 4) : "";
     s += fmt::format("  {:<44} {:>10} {:>12.6g} {:>10} {:<6} {:<8} {}\n", r.quantity, paper, r.computed, diff,
                      r.unit, to_string(r.verdict), r.reason);
   }
@@ -105,8 +107,8 @@ std::string Audit::brief() const {
     if (r.verdict != Verdict::kDiffers) continue;
     const std::string unit = r.unit.empty() ? "" : " " + r.unit;
     if (r.paper)
-      s += fmt::format("{}{} (paper {:.4g}, tdk {:.4g}{}, {:+.3g})", sep, r.id, *r.paper, r.computed, unit,
-                       r.difference());
+      s += fmt::format("{}{} (paper {:.4g}, tdk {:.4g}{}, {})", sep, r.id, *r.paper, r.computed, unit,
+                       signed_general(r.difference(), 3));
     else
       s += fmt::format("{}{} (paper {}, tdk {:.4g}{})", sep, r.id, r.paper_text.empty() ? "-" : r.paper_text,
                        r.computed, unit);

@@ -35,4 +35,9 @@ std::string signed_fixed(double v, int decimals) {
   return s;
 }
 
+std::string signed_general(double v, int significant) {
+  if (v == 0.0) return "0";
+  return fmt::format("{:+.{}g}", v, significant);
+}
+
 }  // namespace tdk

@@ -1,4 +1,4 @@
-// Finger and needle geometry against a tray cell (seed 001, §2.2, eq. 6–10).
+// Finger and needle geometry against a tray cell (seed 001, §2.2; seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)).
 #include "tdk/tray/needle.hpp"
 
 #include <algorithm>
@@ -153,7 +153,8 @@ Audit seed001_needle_audit(const Finger& f, const Tray* t72, const Tray* t128) {
                         fmt::format("eq. (7) with {} gives {:.2f}°; the paper's {:g}° is a measured value "
                                     "(the tray's measured θ: {:.2f}°)",
                                     cell(*t), to_deg(fit->theta_computed), paper, measured(*paper_fit))));
-  const double margin72 = alpha - to_deg(c72.theta_computed), margin128 = alpha - to_deg(c128.theta_computed);
+  const double margin72 = to_deg(f.included_angle - c72.theta_computed);
+  const double margin128 = to_deg(f.included_angle - c128.theta_computed);
   a.add({"needle.included_angle_margin", fmt::format("α − θ for α = {:g}° (eq. 7 needs ≥ 0), {}", alpha, t72->name),
          "deg", std::nullopt, margin72, std::min(margin72, margin128) >= 0.0 ? Verdict::kAgrees : Verdict::kDiffers,
          fmt::format("α = {:g}° against θ = {:.2f}/{:.2f}° measured and {:.2f}/{:.2f}° by eq. (7): margin {:+.2f}° "

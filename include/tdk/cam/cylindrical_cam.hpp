@@ -4,8 +4,8 @@
 // and the groove curves on the cylinder and developed flat (for CSV, SVG and DXF).
 //
 // Seed 001, §2.1: outer diameter D = 25 mm, groove depth 5 mm, width 12 mm, two opposite-hand
-// grooves, lift h = 12.5 mm, a Ø12 mm ball follower, harmonic law (eq. 1): rise over 0–180°,
-// return over 180–360°. Mean radius r_m = D/2 − depth/2 = 10 mm, and eq. (1)'s x = r_m·φ is the
+// grooves, lift h = 12.5 mm, a Ø12 mm ball follower, harmonic law (seed 001, eq. (1)): rise over 0–180°,
+// return over 180–360°. Mean radius r_m = D/2 − depth/2 = 10 mm, and seed 001, eq. (1)'s x = r_m·φ is the
 // arc length on the mean cylinder.
 #include <string>
 #include <vector>
@@ -23,7 +23,7 @@ struct CamGeometry {
   int grooves = 2;                ///< grooves, one follower each (seed: 2, opposite hand)
   double lift = 0.0125;           ///< h, follower lift, m (seed: 12.5 mm)
   double rise_angle = 3.141592653589793;  ///< cam angle of the rise, rad (seed: π); return over 2π − rise
-  kinematics::MotionLaw rise_law = kinematics::MotionLaw::kHarmonic;    ///< seed: harmonic (eq. 1)
+  kinematics::MotionLaw rise_law = kinematics::MotionLaw::kHarmonic;    ///< seed: harmonic (seed 001, eq. (1))
   kinematics::MotionLaw return_law = kinematics::MotionLaw::kHarmonic;
   double ball_diameter = 0.012;   ///< follower ball, m (seed: Ø12 mm)
   double min_spacing = 0.025;     ///< finger spacing at s = 0, m (seed: 25 mm; range 25–50 mm)

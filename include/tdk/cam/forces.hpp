@@ -1,17 +1,17 @@
 #pragma once
-// Forces and torque in the cam groove (seed 001, §2.1.2, eq. 2–4), with the inertia of the carried
+// Forces and torque in the cam groove (seed 001, §2.1.2; seed 001, eq. (2); seed 001, eq. (3); seed 001, eq. (4)), with the inertia of the carried
 // mass that the paper leaves out, and the drive the cam needs.
 #include <string>
 
 namespace tdk::cam {
 
-/// How the slope (pressure) angle γ of eq. (3) is obtained from the profile's slope k = ds/dx.
+/// How the slope (pressure) angle γ of seed 001, eq. (3) is obtained from the profile's slope k = ds/dx.
 enum class SlopeAngle {
   kArctan,        ///< γ = arctan k (correct: 32.01° for k = 0.625)
   kLegacyArcsin,  ///< γ = arcsin k, as the paper computed its 38.7° (seed 001, §2.1.2)
 };
 
-/// Inputs of eq. (2)–(4), SI.
+/// Inputs of seed 001, eq. (2); seed 001, eq. (3); seed 001, eq. (4), SI.
 struct ForceInputs {
   double mu = 0.25;          ///< μ, groove–ball friction (seed: 0.25)
   double mu_rail = 0.05;     ///< μ′, linear-rail friction (seed: 0.05)
@@ -25,12 +25,12 @@ struct ForceResult {
   double gamma = 0.0;        ///< slope angle used, rad
   double rail_friction = 0.0;  ///< μ′G, N
   double inertia = 0.0;      ///< m·a = (G/g)·a, N
-  double Fk = 0.0;           ///< axial force the groove must apply, μ′G + m·a, N (eq. 2: F_k = μ′G when a = 0)
-  double N = 0.0;            ///< normal (support) force, N (eq. 3)
+  double Fk = 0.0;           ///< axial force the groove must apply, μ′G + m·a, N (seed 001, eq. (2): F_k = μ′G when a = 0)
+  double N = 0.0;            ///< normal (support) force, N (seed 001, eq. (3))
   double f = 0.0;            ///< friction μN, N
-  double T = 0.0;            ///< tangential force on the cam, N (eq. 3)
+  double T = 0.0;            ///< tangential force on the cam, N (seed 001, eq. (3))
   double torque = 0.0;       ///< grooves·T·r_m: the torque about the cam axis, N·m
-  double torque_legacy_2TD = 0.0;  ///< 2·T·D as the paper's eq. (4) (T times the outer DIAMETER: not a moment arm), N·m
+  double torque_legacy_2TD = 0.0;  ///< 2·T·D as seed 001, eq. (4) (T times the outer DIAMETER: not a moment arm), N·m
   bool self_locking = false; ///< cos γ − μ sin γ ≤ 0: the groove cannot drive the follower (N infinite)
 };
 

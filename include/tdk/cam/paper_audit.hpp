@@ -26,8 +26,8 @@ const std::vector<PaperFigure>& seed001_cam_figures();
 /// reading that gives the paper's 5.1°). rad.
 double legacy_pressure_angle_eq5(double h, double r_m, double sigma_deg);
 
-/// The audit of `spec` (ids "cam.*"): geometry and eq. (1), forces of eq. (2)-(4) at the paper's
-/// γ and at the profile's, eq. (5), the pressure angles, Table 2's accelerations and contact
+/// The audit of `spec` (ids "cam.*"): geometry and seed 001, eq. (1), forces of seed 001, eq. (2); seed 001, eq. (3); seed 001, eq. (4) at the paper's
+/// γ and at the profile's, seed 001, eq. (5), the pressure angles, Table 2's accelerations and contact
 /// stresses (with the study's contact.legacy_g_m_per_s2), Fig. 6's velocity jumps, and the spacing
 /// steps against the 540 × 280 trays' pitch steps.
 Audit seed001_cam_audit(const CamSpec& spec = {});

@@ -32,14 +32,14 @@ struct CamSpec {
   std::optional<double> start_ramp;    ///< s; the drive's start ramp (the velocity jump spreads over it)
   ForceInputs forces;
   SlopeAngle slope_mode = SlopeAngle::kArctan;
-  bool inertia = true;                 ///< include (G/g)·a in eq. (2)
+  bool inertia = true;                 ///< include (G/g)·a in seed 001, eq. (2)
   bool legacy_torque = false;          ///< the drive check uses the paper's 2TD
   std::optional<double> acceleration;  ///< m/s²; overrides the schedules' acceleration
   ContactModel contact = ContactModel::kHertzPoint;
   Material cam_material = seed001_resin();
   Material ball_material = seed001_steel();
   double legacy_g = 10.0;              ///< m/s²; the g of the paper's Table 2 (contact.legacy_g_m_per_s2)
-  bool legacy_eq5 = false;             ///< the r_m pressure-angle check uses eq. (5) as printed
+  bool legacy_eq5 = false;             ///< the r_m pressure-angle check uses seed 001, eq. (5) as printed
   std::vector<ScheduleSpec> schedules;
   std::vector<std::string> schedule_origin;  ///< how each schedule's spacings were obtained
 };

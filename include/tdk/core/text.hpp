@@ -13,5 +13,7 @@ std::string xml_escape(std::string_view s);
 std::string fixed(double v, int decimals);
 /// The same with the sign always shown ("+1.20", "-0.35"), except for a value that rounds to zero ("0.00").
 std::string signed_fixed(double v, int decimals);
+/// `v` to `significant` digits with its sign ("+0.191", "-0.0109"); zero is "0", never "+0" or "-0".
+std::string signed_general(double v, int significant);
 
 }  // namespace tdk

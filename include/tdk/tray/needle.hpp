@@ -1,7 +1,7 @@
 #pragma once
-// The seedling-picking finger of seed 001 (§2.2, eq. 6–10) against one tray cell: root and tip
+// The seedling-picking finger of seed 001 (§2.2, seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)) against one tray cell: root and tip
 // openings, included angle against the ridge angle, the admissible entry-angle range from the
-// triangle of eq. (8), the needle length against the cell depth, and the needle-spacing window.
+// triangle of seed 001, eq. (8), the needle length against the cell depth, and the needle-spacing window.
 //
 // Angle convention. Eq. (8)'s β is measured FROM THE HORIZONTAL: β_min = 90° − θ is a needle
 // parallel to the cell wall. The same needle has a tilt 90° − β from the vertical (towards the
@@ -18,7 +18,7 @@
 namespace tdk::tray {
 
 enum class EntryConvention {
-  kHorizontal,  ///< β from the horizontal (eq. 8's convention)
+  kHorizontal,  ///< β from the horizontal (seed 001, eq. (8)'s convention)
   kVertical,    ///< tilt from the vertical, towards the cell centre: β = 90° − angle
   kWall,        ///< angle between the needle and the cell wall (ridge line): β = β_min + angle
 };
@@ -26,11 +26,11 @@ const char* to_string(EntryConvention c);
 
 /// Which ridge angle θ the constraints use.
 enum class RidgeSource {
-  kComputed,  ///< eq. (7) from top, bottom and depth (default)
+  kComputed,  ///< seed 001, eq. (7) from top, bottom and depth (default)
   kMeasured,  ///< the tray's measured value (seed 001: 11.2° / 11.9°), when given
 };
 
-/// Which form of eq. (9) bounds the needle length.
+/// Which form of seed 001, eq. (9) bounds the needle length.
 enum class NeedleLengthForm {
   kPrinted,    ///< l/cos α = h_z ≤ h_k, as printed: l ≤ h_k·cos α
   kGeometric,  ///< a needle inclined by α reaches depth l·cos α: l ≤ h_k/cos α
@@ -53,17 +53,17 @@ struct NeedleOptions {
   NeedleLengthForm length_form = NeedleLengthForm::kPrinted;
 };
 
-/// The triangle ABC of eq. (8) (Fig. 9): A the needle's entry point, B the top of the ridge line,
+/// The triangle ABC of seed 001, eq. (8) (Fig. 9): A the needle's entry point, B the top of the ridge line,
 /// C the point on the wall at depth h_z. Angles in rad, lengths in m.
 struct EntryRange {
   double theta = 0.0;             ///< ridge angle used
   double l_AB = 0.0, l_BC = 0.0, l_AC = 0.0;
   double angle_C = 0.0;           ///< β_max − β_min
-  double lambda = 0.0;            ///< λ, eq. (8)
+  double lambda = 0.0;            ///< λ, seed 001, eq. (8)
   double beta_min = 0.0;          ///< 90° − θ (from horizontal)
   double beta_max = 0.0;          ///< 180° − λ (from horizontal)
 };
-/// Solves eq. (8) by the law of cosines as printed. Preconditions: θ ∈ [0, 90°), ε > 0, h_z > 0.
+/// Solves seed 001, eq. (8) by the law of cosines as printed. Preconditions: θ ∈ [0, 90°), ε > 0, h_z > 0.
 EntryRange entry_angle_range(double theta, double eps, double h_z);
 
 /// β from the horizontal for an angle in a convention (needs θ for kWall), rad.
@@ -81,15 +81,15 @@ double wall_contact_depth(double theta, double tilt_from_vertical, double eps);
 struct NeedleFit {
   std::string tray;
   double theta = 0.0;        ///< ridge angle used, rad
-  double theta_computed = 0.0;  ///< eq. (7), rad
+  double theta_computed = 0.0;  ///< seed 001, eq. (7), rad
   EntryRange range;
   double beta = 0.0;         ///< the finger's β from the horizontal, rad
   double tip_opening = 0.0;  ///< d₂, m
   double alpha_for_tip = 0.0;  ///< smallest α with d₂ < l₂, rad
   double wall_contact_depth = 0.0;  ///< m (infinite: the needle never meets the wall)
-  double length_limit = 0.0;  ///< eq. (9) bound on l, m
-  double d3_lo = 0.0, d3_hi = 0.0;  ///< eq. (10) window for every β of the admissible range, m
-  double d3_lo_beta = 0.0, d3_hi_beta = 0.0;  ///< eq. (10) window at the finger's β, m
+  double length_limit = 0.0;  ///< seed 001, eq. (9) bound on l, m
+  double d3_lo = 0.0, d3_hi = 0.0;  ///< seed 001, eq. (10) window for every β of the admissible range, m
+  double d3_lo_beta = 0.0, d3_hi_beta = 0.0;  ///< seed 001, eq. (10) window at the finger's β, m
   CheckList checks;
 };
 

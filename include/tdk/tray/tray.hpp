@@ -35,7 +35,7 @@ const char* to_string(Side s);
 /// the rim, design-equations.md part 3). m.
 double pitch(const Tray& t, Side s);
 
-/// Ridge angle of the cell wall from the vertical, eq. (7): θ = arctan((l₁ − l₂)/(2h_k)), rad.
+/// Ridge angle of the cell wall from the vertical, seed 001, eq. (7): θ = arctan((l₁ − l₂)/(2h_k)), rad.
 /// Precondition: has_cell_geometry().
 double ridge_angle(const Tray& t);
 
