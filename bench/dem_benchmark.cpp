@@ -4,6 +4,8 @@
 //   cmake --preset bench && cmake --build --preset bench -j2 && ./build/bench/bench/dem_benchmark
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include "tdk/dem/bench_case.hpp"
 #include "tdk/dem/engine.hpp"
 
@@ -12,7 +14,9 @@ namespace {
 using namespace tdk::dem;
 
 const BenchCase& peer() {
-  static const BenchCase c = peer_bench_case(read_particle_csv(default_bed_path()));
+  // The bed: $TDK_BED, else ../shared/bench/settled_bed_20k.csv beside the source tree.
+  const char* bed = std::getenv("TDK_BED");
+  static const BenchCase c = peer_bench_case(read_particle_csv(bed ? bed : TDK_SOURCE_DIR "/../shared/bench/settled_bed_20k.csv"));
   return c;
 }
 

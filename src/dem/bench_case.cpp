@@ -1,8 +1,6 @@
 // The peer benchmark case (../shared/bench/README.md) and the particle CSV reader it uses.
 #include "tdk/dem/bench_case.hpp"
 
-#include <cstdlib>
-
 #include "tdk/core/error.hpp"
 #include "tdk/io/csv.hpp"
 
@@ -67,19 +65,6 @@ BenchCase peer_bench_case(std::vector<ParticleInit> particles, int tiles) {
   finalize_model(m);
   c.particles = std::move(particles);
   return c;
-}
-
-std::filesystem::path default_bed_path() {
-  // $TDK_SHARED_DIR, else the first shared/ above the source tree (a checkout at /work/main has it
-  // at ../shared, a worktree at /work/wt/<name> at ../../shared).
-  const std::filesystem::path rel = std::filesystem::path("bench") / "settled_bed_20k.csv";
-  if (const char* e = std::getenv("TDK_SHARED_DIR"); e && *e) return std::filesystem::path(e) / rel;
-  std::filesystem::path dir = std::filesystem::path(TDK_SOURCE_DIR);
-  for (int up = 0; up < 3; ++up) {
-    dir = dir.parent_path();
-    if (std::filesystem::exists(dir / "shared" / rel)) return dir / "shared" / rel;
-  }
-  return std::filesystem::path(TDK_SOURCE_DIR) / ".." / "shared" / rel;
 }
 
 }  // namespace tdk::dem

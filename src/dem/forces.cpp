@@ -8,7 +8,7 @@
 
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/forces.hpp"
-#include "tdk/dem/models/policies.hpp"
+#include "tdk/dem/contact_models.hpp"
 
 namespace tdk::dem {
 namespace {
@@ -31,19 +31,14 @@ struct Fixed {
   }
 };
 
-/// Pairs of different combinations in one study: a switch per contact.
+/// Any law per contact, through the table of contact_models.hpp.
 struct Mixed {
   static constexpr bool kUsesAux = true;
   static bool touching(const PairParams& p, double delta, double r_eff, const double* aux) {
-    return models_touching(p, delta, r_eff, aux);  // dem-models: every normal law (policies.hpp)
+    return models_touching(p, delta, r_eff, aux);
   }
   static ContactOut eval(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
-    switch (combo_of(p)) {
-      case ModelCombo::kHertzNone: return contact_forces<HertzNormal, NoRolling>(p, c, dt, shear, aux);
-      case ModelCombo::kHertzCdt: return contact_forces<HertzNormal, CdtRolling>(p, c, dt, shear, aux);
-      case ModelCombo::kMixed: break;
-    }
-    return models_contact(p, c, dt, shear, aux);  // dem-models: linear, JKR, EEPA, EPSD
+    return models_contact(p, c, dt, shear, aux);
   }
   static void reset(double* aux) {
     if (aux) std::fill(aux, aux + kAuxDoubles, 0.0);

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <utility>
 
-#include "tdk/dem/models/policies.hpp"
+#include "tdk/dem/contact_models.hpp"
 
 namespace tdk::dem {
 

@@ -5,50 +5,38 @@
 
 #include "tdk/core/error.hpp"
 #include "tdk/dem/model.hpp"
-#include "tdk/dem/models/policies.hpp"
+#include "tdk/dem/contact_models.hpp"
 
 namespace tdk::dem {
 
-double restitution_beta(double e) {
-  // Tsuji et al. 1992, as EDEM's Hertz–Mindlin page and LIGGGHTS normal_model_hertz write it.
-  const double l = std::log(e);
-  return l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
-}
+double restitution_beta(double e) { return models::hm_beta(e); }
 
 void finalize_pair(PairParams& p) {
   p.hertz_k = 4.0 / 3.0 * p.e_star;  // Fn = (4/3) E* sqrt(R*) delta^(3/2)
   p.sn_coef = 2.0 * p.e_star;        // Sn = 2 E* sqrt(R* delta)
   p.st_coef = 8.0 * p.g_star;        // St = 8 G* sqrt(R* delta)
-  // Fd = -2 sqrt(5/6) beta sqrt(S m*) v (EDEM Hertz–Mindlin); beta < 0 so damp_coef >= 0.
-  p.damp_coef = -2.0 * std::sqrt(5.0 / 6.0) * restitution_beta(p.restitution);
+  // The damping role: gamma = damp_coef sqrt(S m*), e.g. -2 sqrt(5/6) beta (EDEM Hertz-Mindlin).
+  p.damping = models_damping(p);
+  p.damp_coef = damping_coefficient(p.damping, p.restitution);
   p.st_sn_sqrt = p.e_star > 0.0 ? std::sqrt(p.st_coef / p.sn_coef) : 0.0;
-  // dem-models: a JKR neck holds out to a gap |delta_c| (largest for the largest R*), so the
-  // neighbour list must reach that far.
-  if (p.normal == NormalModel::kJkr && p.jkr.r_eff > 0.0 && p.e_star > 0.0) {
-    models::JkrParams q = p.jkr;
-    q.e_eff = p.e_star;
-    p.interaction_gap = std::max(p.interaction_gap, -models::jkr_break_overlap(q));
-  }
+  p.interaction_gap = std::max(p.interaction_gap, models_interaction_gap(p));
 }
 
-bool pair_uses_aux(const PairParams& p) { return models_uses_aux(p); }
-
 ModelCombo combo_of(const PairParams& p) {
-  // Hertz with none/CDT have their own kernel instances; every other combination runs the
-  // per-contact dispatch of tdk/dem/models/policies.hpp.
-  if (p.normal == NormalModel::kHertz && p.rolling == RollingModel::kCdt) return ModelCombo::kHertzCdt;
-  if (p.normal == NormalModel::kHertz && p.rolling == RollingModel::kNone) return ModelCombo::kHertzNone;
+  // Hertz-Mindlin with none/CDT rolling has its own kernel instances (any damping law: they read
+  // damp_coef); every other combination runs the per-contact dispatch of tdk/dem/contact_models.hpp.
+  if (p.normal != NormalModel::kHertz) return ModelCombo::kMixed;
+  if (p.rolling == RollingModel::kCdt) return ModelCombo::kHertzCdt;
+  if (p.rolling == RollingModel::kNone) return ModelCombo::kHertzNone;
   return ModelCombo::kMixed;
 }
 
 double effective_modulus(const Material& a, const Material& b) {
-  return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
-                (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+  return models::effective_modulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
 }
 
 double effective_shear_modulus(const Material& a, const Material& b) {
-  return 1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.youngs_modulus +
-                2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
+  return models::effective_shear_modulus(a.youngs_modulus, a.poisson_ratio, b.youngs_modulus, b.poisson_ratio);
 }
 
 void finalize_model(Model& m) {
@@ -59,7 +47,7 @@ void finalize_model(Model& m) {
   for (auto& p : m.pairs) {
     finalize_pair(p);
     m.max_gap = std::max(m.max_gap, p.interaction_gap);
-    m.uses_aux = m.uses_aux || pair_uses_aux(p);
+    m.uses_aux = m.uses_aux || models_uses_aux(p);
     const ModelCombo c = combo_of(p);
     if (first) m.combo = c;
     else if (c != m.combo) m.combo = ModelCombo::kMixed;

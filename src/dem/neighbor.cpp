@@ -17,9 +17,11 @@ struct Grid {
   double inv_h = 0.0;
   int nx = 1, ny = 1, nz = 1;
 
+  // Clamped in floating point before the conversion, so a particle far outside the box (or a NaN)
+  // lands in a face cell instead of overflowing the int.
   int clampi(double u, int n) const {
-    const int k = static_cast<int>(std::floor(u));
-    return std::clamp(k, 0, n - 1);
+    if (!(u >= 0.0)) return 0;
+    return static_cast<int>(std::min(std::floor(u), static_cast<double>(n - 1)));
   }
   std::array<int, 3> cell3(const Vec3& p) const {
     return {clampi((p.x - lo.x) * inv_h, nx), clampi((p.y - lo.y) * inv_h, ny), clampi((p.z - lo.z) * inv_h, nz)};

@@ -8,9 +8,12 @@
 #include <optional>
 #include <random>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "tdk/dem/bench_case.hpp"
+#include "tdk/dem/contact_models.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/insertion.hpp"
 #include "tdk/dem/stl.hpp"
@@ -33,15 +36,94 @@ namespace {
 
 Vec3 vec3(const std::vector<double>& v) { return v.size() == 3 ? Vec3{v[0], v[1], v[2]} : Vec3{}; }
 
-// ---- model keys: the one place where a pair's contact-model keys are read (dem-models extends) ----
+// ---- Memory: a study's particles are counted before they are made ----
+// Bytes a particle costs a run: the State's arrays and the neighbour list with its history (under
+// 1 KiB, tests/dem/engine_test.cpp), the ParticleInit it is made from, and the frame buffers.
+constexpr double kBytesPerParticle = 1536.0;
+
+/// The most particles a study may make, from max_memory_GB (default: the machine's memory).
+struct MemoryLimit {
+  double bytes = 0.0;
+  bool from_key = false;
+  std::string text() const {
+    return fmt::format("{:.3g} GB ({})", bytes / 1e9, from_key ? "max_memory_GB" : "this machine's memory; set max_memory_GB to change");
+  }
+};
+
+MemoryLimit memory_limit(io::Section& s) {
+  MemoryLimit m;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  const double machine = pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 1e12;
+  m.from_key = s.has("max_memory_GB");
+  m.bytes = 1e9 * s.number("max_memory_GB", machine / 1e9, io::Bounds{0.0, 1e9, true, false});
+  if (!std::isfinite(m.bytes)) m.bytes = machine;
+  return m;
+}
+
+/// True when `more` particles (besides `have`) fit the limit; else a problem on `key` with the estimate.
+bool fits_memory(io::Section& sec, const std::string& key, double more, std::size_t have, const MemoryLimit& lim,
+                 const std::string& what) {
+  const double bytes = (more + static_cast<double>(have)) * kBytesPerParticle;
+  if (bytes <= lim.bytes) return true;
+  sec.problem(key, fmt::format("{} {:.4g} particles: the run would need about {:.3g} GB ({:.0f} B per particle), more than {}",
+                               what, more, bytes / 1e9, kBytesPerParticle, lim.text()),
+              "make fewer or larger particles, or raise max_memory_GB if the machine has the memory");
+  return false;
+}
+
+// ---- Times: finite, a whole number of steps within 2^62, intervals of at least half a step and no
+// longer than the run (a schedule the run loop can keep; run.hpp) ----
+constexpr double kMaxSteps = 4611686018427387904.0;  // 2^62
+
+void check_times(io::Section& s, const DemSpec& d) {
+  const double dt = d.model.dt;
+  if (!(dt > 0.0)) return;  // its own problem is recorded
+  if (!std::isfinite(dt)) {
+    s.problem("time_step_s", "is not finite", "time_step_s = 1e-5");
+    return;
+  }
+  if (!(d.duration > 0.0)) return;
+  if (!std::isfinite(d.duration)) {
+    s.problem("duration_s", "is not finite", "duration_s = 0.5");
+    return;
+  }
+  const double steps = d.duration / dt;
+  if (!(steps <= kMaxSteps)) {
+    s.problem("duration_s", fmt::format("{:g} s at time_step_s = {:g} s is {:.3g} steps, more than 2^62", d.duration, dt, steps),
+              "shorten the run or raise time_step_s");
+    return;
+  }
+  if (std::llround(steps) < 1) {
+    s.problem("duration_s", fmt::format("{:g} s is shorter than half the time step {:g} s: the run would take no step",
+                                        d.duration, dt));
+    return;
+  }
+  const auto interval = [&](const char* key, double v, bool zero_ok) {
+    if (zero_ok && v == 0.0) return;
+    if (!std::isfinite(v)) s.problem(key, "is not finite");
+    else if (v < 0.5 * dt)
+      s.problem(key, fmt::format("{:g} s is shorter than half the time step {:g} s", v, dt), fmt::format("{} >= {:g}", key, dt));
+    else if (v > d.duration * (1.0 + 1e-9))
+      s.problem(key, fmt::format("{:g} s is longer than the run (duration_s = {:g} s)", v, d.duration),
+                fmt::format("{} <= {:g}", key, d.duration));
+  };
+  interval("record_interval_s", d.record_interval, false);
+  interval("output_interval_s", d.output_interval, true);
+  if (d.checkpoint_every > std::llround(steps))
+    s.problem("checkpoint_every_steps", fmt::format("{} steps is longer than the run ({} steps)", d.checkpoint_every, std::llround(steps)),
+              "0 (a checkpoint at the end only) or fewer steps");
+}
+
+// ---- model keys: the one place where a pair's contact-model keys are read ----
 void parse_pair_models(io::Section& s, PairParams& p) {
-  const std::string normal = s.choice("normal", {"hertz", "linear", "jkr", "eepa"}, "hertz");
-  p.normal = normal == "linear" ? NormalModel::kLinear
-             : normal == "jkr"  ? NormalModel::kJkr
-             : normal == "eepa" ? NormalModel::kEepa
-                                : NormalModel::kHertz;
-  const std::string rolling = s.choice("rolling", {"none", "cdt", "epsd"}, "none");
-  p.rolling = rolling == "cdt" ? RollingModel::kCdt : rolling == "epsd" ? RollingModel::kEpsd : RollingModel::kNone;
+  // The laws by keyword (the table of contact_models.hpp); damping: the normal law's default unless named.
+  static const std::vector<std::string> normals = normal_keywords(), rollings = rolling_keywords(),
+                                        dampings = damping_keywords();
+  p.normal = law_of<NormalModel>(normals, s.choice("normal", normals, "hertz")).value_or(NormalModel::kHertz);
+  const std::string rolling = s.choice("rolling", rollings, "none");
+  p.rolling = law_of<RollingModel>(rollings, rolling).value_or(RollingModel::kNone);
+  p.damping = s.has("damping") ? law_of<DampingModel>(dampings, s.choice("damping", dampings, dampings[0])).value_or(DampingModel::kAuto)
+                               : DampingModel::kAuto;
   p.restitution = s.number("restitution", std::nullopt, io::Bounds{0.0, 1.0, true, false});
   p.friction = s.number("friction", 0.5, io::Bounds::non_negative());
   p.rolling_friction = s.number("rolling_friction", rolling == "none" ? std::optional<double>(0.0) : std::nullopt,
@@ -116,7 +198,7 @@ void parse_meshes(io::Section& s, const std::map<std::string, int>& mats, const 
 }
 
 void parse_particles(io::Section& sec, const std::map<std::string, int>& mats, const std::filesystem::path& base,
-                     std::mt19937_64& rng, std::vector<ParticleInit>& out) {
+                     std::mt19937_64& rng, const MemoryLimit& lim, std::vector<ParticleInit>& out) {
   const std::string kind = sec.choice("kind", {"csv", "lattice", "random"});
   const int mat = material_index(sec, "material", sec.string("material"), mats);
   const Vec3 v0 = vec3(sec.quantities("velocity_m_per_s", units::m_per_s, std::vector<double>{0, 0, 0}, {}, 3, 3));
@@ -193,6 +275,7 @@ void parse_particles(io::Section& sec, const std::map<std::string, int>& mats, c
     fs.velocity = v0;
     if (mat < 0 || !fs.sizes.validate().empty() || (fs.count > 0) == (fs.solid_fraction > 0.0)) return;
     if (region == "mesh" && !region_mesh) return;
+    if (!fits_memory(sec, "count", static_cast<double>(fs.count), out.size(), lim, "a random fill of")) return;
     fs.mix.materials = {mat};
     const FillResult r = random_fill(fs);
     if (!r.reached) sec.problem(fs.count > 0 ? "count" : "solid_fraction", r.message);
@@ -214,8 +297,22 @@ void parse_particles(io::Section& sec, const std::map<std::string, int>& mats, c
   }
   std::uniform_real_distribution<double> u(-jit, jit);
   long made = 0;
-  // Centres keep radius + jitter from the box faces, so no sphere starts across them.
+  // Centres keep radius + jitter from the box faces, so no sphere starts across them. The lattice is
+  // counted first: a spacing below the coordinates' resolution would never advance, a huge box would
+  // not fit in memory.
   const double m0 = r + jit;
+  double points = 1.0;
+  for (const auto& [l, h] : {std::pair{lo.x, hi.x}, std::pair{lo.y, hi.y}, std::pair{lo.z, hi.z}}) {
+    if (!std::isfinite(l + m0 + a) || l + m0 + a == l + m0) {
+      sec.problem("spacing_mm", fmt::format("spacing {:g} mm does not advance at a coordinate of {:g} mm (below the "
+                                            "resolution of a double there)", a * 1e3, l * 1e3),
+                  "place the lattice nearer the origin");
+      return;
+    }
+    points *= h - m0 + 1e-12 >= l + m0 ? std::floor((h - m0 + 1e-12 - (l + m0)) / a) + 1.0 : 0.0;
+  }
+  if (cap > 0) points = std::min(points, static_cast<double>(cap));
+  if (!fits_memory(sec, "max_mm", points, out.size(), lim, "the lattice box holds")) return;
   for (double z = lo.z + m0; z <= hi.z - m0 + 1e-12; z += a)
     for (double y = lo.y + m0; y <= hi.y - m0 + 1e-12; y += a)
       for (double x = lo.x + m0; x <= hi.x - m0 + 1e-12; x += a) {
@@ -247,6 +344,7 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
   d.write_contacts = s.boolean("write_contacts", true);
   d.allow_large_time_step = s.boolean("allow_large_time_step", false);
   d.impact_speed = s.quantity("impact_speed_m_per_s", units::m_per_s, 1.0, io::Bounds::positive());
+  check_times(s, d);
   m.gravity = vec3(s.quantities("gravity_m_per_s2", units::m_per_s2, std::vector<double>{0, 0, -9.81}, {}, 3, 3));
   m.skin = s.quantity("skin_mm", units::mm, std::nullopt, io::Bounds::positive());
   m.domain_lo = vec3(s.quantities("domain_min_mm", units::mm, std::nullopt, {}, 3, 3));
@@ -327,7 +425,8 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
 
   // --- Particles ---
   std::mt19937_64 rng(seed);
-  for (auto ps : s.sections("particles")) parse_particles(ps, mats, base_dir, rng, d.particles);
+  const MemoryLimit lim = memory_limit(s);
+  for (auto ps : s.sections("particles")) parse_particles(ps, mats, base_dir, rng, lim, d.particles);
   parse_bonded(s, mats, base_dir, d);  // dem-bonds: bond materials, chains, bonds (bond_spec.cpp)
   if (d.particles.empty()) s.problem("particles", "no particles", "add a [[dem.particles]] table (kind = \"csv\" or \"lattice\")");
 
@@ -358,6 +457,15 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
     if (p.normal == NormalModel::kJkr) p.jkr.r_eff = r_max;
   if (!m.materials.empty()) finalize_model(m);
   return d;
+}
+
+std::uint64_t checkpoint_tag(const DemSpec& d) {
+  std::string key = fmt::format("{}|{}|{}|{}|{}", d.particles.size(), d.model.dt, d.model.skin, d.model.materials.size(),
+                                d.model.walls.size());
+  for (const auto& p : d.particles) key += fmt::format("|{}", p.radius);
+  key += fmt::format("|bonds {}|holds {}", d.bonds.size(), d.model.bonded.holds.size());
+  for (const auto& m : d.model.meshes) key += "|mesh " + m.name;  // mesh histories are keyed by index
+  return io::fnv1a64(key);
 }
 
 std::vector<std::string> validate_dem_spec(const DemSpec& d, io::Section root) {

@@ -201,7 +201,7 @@ TEST(BondedEngine, ContinuesBitIdenticallyFromACheckpoint) {
   const auto file = std::filesystem::temp_directory_path() / "tdk_dem_bonded_ckpt_test.bin";
   save_checkpoint(file, s, 7);
   ASSERT_TRUE(advance(c.m, s, 400));
-  State r = load_checkpoint(file, 7);
+  State r = load_checkpoint(file, 7, c.m);
   ASSERT_TRUE(advance(c.m, r, 400));
   EXPECT_GT(s.bonds.broken, 0);
   EXPECT_EQ(state_hash(r), state_hash(s));

@@ -156,8 +156,8 @@ TEST(BulkValidation, FrictionlessPouredBedIsNearRandomClosePacking) {
 TEST(BulkValidation, PeerBedIsInTheRandomLoosePackingRange) {
   // shared/bench/settled_bed_20k.csv: 20,000 spheres of r = 0.6 mm, mu = 0.5, CDT mu_r = 0.1,
   // settled by LIGGGHTS in a 40 x 40 mm box. Same range as the frictional pour above.
-  const std::filesystem::path bed = default_bed_path();
-  if (!std::filesystem::exists(bed)) GTEST_SKIP() << bed << " not found (set TDK_SHARED_DIR)";
+  const std::filesystem::path bed = test::peer_bed();
+  if (bed.empty()) GTEST_SKIP() << "shared/bench/settled_bed_20k.csv not found beside the source tree";
   const auto ps = read_particle_csv(bed);
   std::vector<Vec3> x;
   std::vector<double> r;

@@ -178,13 +178,13 @@ TEST(Engine, ContinuesBitIdenticallyFromACheckpoint) {
   save_checkpoint(file, s, 42);
   advance(m, s, 300);
   const std::uint64_t straight = state_hash(s);
-  State r = load_checkpoint(file, 42);
+  State r = load_checkpoint(file, 42, m);
   advance(m, r, 300);
   EXPECT_EQ(state_hash(r), straight);
-  EXPECT_THROW(load_checkpoint(file, 43), RuntimeError);  // another study's checkpoint
+  EXPECT_THROW(load_checkpoint(file, 43, m), RuntimeError);  // another study's checkpoint
   // A truncated file is refused with a message, not read as garbage.
   std::filesystem::resize_file(file, std::filesystem::file_size(file) / 2);
-  EXPECT_THROW(load_checkpoint(file, 42), RuntimeError);
+  EXPECT_THROW(load_checkpoint(file, 42, m), RuntimeError);
   std::filesystem::remove(file);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Small scenes for the DEM tests: one material, optional floor, built in code.
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "tdk/dem/engine.hpp"
@@ -37,5 +38,14 @@ struct Scene {
   }
   double mass(double r) const { return density * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 };
+
+/// The peer bed (shared/bench/settled_bed_20k.csv) beside or above the source tree; empty if absent.
+inline std::filesystem::path peer_bed() {
+  for (const char* up : {"..", "../.."}) {
+    const auto p = std::filesystem::path(TDK_SOURCE_DIR) / up / "shared" / "bench" / "settled_bed_20k.csv";
+    if (std::filesystem::exists(p)) return p;
+  }
+  return {};
+}
 
 }  // namespace tdk::dem::test

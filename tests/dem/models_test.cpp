@@ -17,6 +17,7 @@
 
 namespace m = tdk::dem::models;
 using Eigen::Vector3d;
+using tdk::dem::Vec3;
 constexpr double kPi = std::numbers::pi;
 
 namespace {
@@ -79,7 +80,11 @@ bool wall_step(Sphere& s, const WallLaws& law, Vector3d& xi, double dt, bool* sl
     const double fn = law.normal(delta, dd);
     const Vector3d vt = vc - vc.dot(n) * n;
     bool sl = false;
-    const Vector3d ft = m::tangential_force(xi, vt, dt, law.kt, law.ct, law.mu * std::abs(fn), sl);
+    // The engine's tangential role (contact_forces runs the same function on Vec3).
+    Vec3 shear{xi.x(), xi.y(), xi.z()};
+    const Vec3 ftv = m::tangential_force(shear, Vec3{vt.x(), vt.y(), vt.z()}, dt, law.kt, law.ct, law.mu * std::abs(fn), &sl);
+    xi = Vector3d(shear.x, shear.y, shear.z);
+    const Vector3d ft(ftv.x, ftv.y, ftv.z);
     if (sliding) *sliding = *sliding || sl;
     f += fn * n + ft;
     tq += arm.cross(ft);
@@ -103,7 +108,7 @@ bool wall_step(Sphere& s, const WallLaws& law, Vector3d& xi, double dt, bool* sl
 TEST(LinearSpringDashpot, RestitutionAndDurationAreExact) {
   const double m_eff = 1e-5;
   for (double e : {0.3, 0.6, 0.9, 1.0}) {
-    m::LinearParams p{.kn = 1e4, .kt = 0.0, .restitution = e, .allow_tension = true};
+    m::LinearParams p{.kn = 1e4, .kt = 0.0, .damping = m::LinearDamping::coefficient(e), .allow_tension = true};
     const double tc = m::linear_contact_time(p, m_eff);
     const auto r = normal_impact(0.5, m_eff, tc, [&](double d, double dd) {
       return m::linear_normal(p, d, dd, m_eff).fn;
@@ -133,7 +138,7 @@ TEST(Jkr, PullOffForceIsThreeHalvesPiWR) {
 }
 
 TEST(Jkr, LoadingUnloadingCycleFollowsThorntonsNormalisedCurve) {
-  const m::JkrParams p{.e_eff = 5e6, .r_eff = 3e-4, .work_of_adhesion = 0.05, .restitution = 1.0};
+  const m::JkrParams p{.e_eff = 5e6, .r_eff = 3e-4, .work_of_adhesion = 0.05, .damping = 0.0};
   const double a0 = m::jkr_zero_load_radius(p);
   const double fc = m::jkr_pull_off_force(p);
   const double dc = m::jkr_break_overlap(p);
@@ -249,7 +254,7 @@ TEST(Eepa, ImpactLeavesThePlasticOverlapAndReboundOfTheModel) {
 TEST(Eepa, ReducesToHertzMindlinWithoutPlasticityOrAdhesion) {
   m::EepaParams p = eepa_params();
   p.plasticity_ratio = 0.0;
-  p.restitution = 0.5;
+  p.damping = m::HertzMindlinDamping::coefficient(0.5);
   const double e_eff = 5e6, m_eff = 2e-6;
   m::EepaState st;
   for (double d : {1e-7, 1e-6, 5e-6}) {
@@ -266,13 +271,14 @@ TEST(Eepa, DampingIsDimensionallyConsistentSoRestitutionIgnoresImpactSpeed) {
   // property of the n = 3/2 law with c ~ delta^(1/4)). A constant c built from k1 in N/m^1.5, as
   // LIGGGHTS' edinburgh model does, makes e depend on v0. Both are integrated here.
   m::EepaParams p = eepa_params();
+  const double restitution = 0.5;
   p.plasticity_ratio = 0.0;
-  p.restitution = 0.5;
+  p.damping = m::HertzMindlinDamping::coefficient(restitution);
   const double m_eff = 2e-6;
   auto cor = [&](double v0, bool liggghts_like) {
     m::EepaState st;
     const double dmax = std::pow(0.5 * m_eff * v0 * v0 * 2.5 / p.k1, 0.4);
-    const double l = std::log(p.restitution);
+    const double l = std::log(restitution);
     const double c_const = std::sqrt(4.0 * m_eff * p.k1 / (1.0 + kPi * kPi / (l * l)));
     return normal_impact(v0, m_eff, dmax / v0, [&](double d, double dd) {
              if (!liggghts_like) return m::eepa_normal(p, st, d, dd, m_eff).fn;
@@ -295,7 +301,7 @@ struct Oblique {
 Oblique oblique(double vn, double vt, double mu, double e) {
   Sphere s{.r = 1e-3, .mass = 1e-5, .inertia = 0.4 * 1e-5 * 1e-6,
            .x = Vector3d(0, 0, 1e-3), .v = Vector3d(vt, 0, -vn), .w = Vector3d::Zero()};
-  m::LinearParams p{.kn = 1e4, .kt = 2.0 / 7.0 * 1e4, .restitution = e, .tangential_damping_fraction = 0.0};
+  m::LinearParams p{.kn = 1e4, .kt = 2.0 / 7.0 * 1e4, .damping = m::LinearDamping::coefficient(e), .tangential_damping_fraction = 0.0};
   WallLaws law;
   law.normal = [&](double d, double dd) { return m::linear_normal(p, d, dd, s.mass).fn; };
   law.kt = p.kt;
@@ -347,7 +353,7 @@ TEST(EpsdRolling, RollingSphereDeceleratesAtFiveSeventhsMuRG) {
   const double v0 = 0.05, mu_r = 0.1;
   Sphere s{.r = r, .mass = mass, .inertia = 0.4 * mass * r * r, .x = Vector3d::Zero(),
            .v = Vector3d(v0, 0, 0), .w = Vector3d(0, v0 / r, 0)};
-  m::LinearParams lp{.kn = 1e4, .kt = 2.0 / 7.0 * 1e4, .restitution = 0.3};
+  m::LinearParams lp{.kn = 1e4, .kt = 2.0 / 7.0 * 1e4, .damping = m::LinearDamping::coefficient(0.3)};
   s.x.z() = r - mass * g / lp.kn;  // start at the static overlap
   const m::EpsdParams rp{.mu_r = mu_r, .eta_r = 0.3};
   const double kr = m::epsd_stiffness(rp, lp.kn, r);

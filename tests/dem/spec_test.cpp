@@ -3,6 +3,7 @@
 // the key; the CLI exits 2 and writes nothing. `tdk dem bench` prints the benchmark JSON.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -153,6 +154,50 @@ TEST(DemCli, RunWritesFramesSeriesAndCheckpoint) {
   const std::string again = cli() + " dem run " + (dir / "s.toml").string() + " --set dem.duration_s=0.02 -q -o " +
                             (dir / "out2").string() + " --restart " + (out / "checkpoint.bin").string() + " > /dev/null";
   EXPECT_EQ(WEXITSTATUS(std::system(again.c_str())), 0);
+  std::filesystem::remove_all(dir);
+}
+
+// A run cut at 0.005 s and continued into the same folder to 0.01 s writes the time series of the
+// straight 0.01 s run, byte for byte: the rows before the checkpoint are kept, none is repeated.
+TEST(DemCli, ARestartIntoTheSameFolderContinuesTheTimeSeries) {
+  const auto dir = std::filesystem::temp_directory_path() / "tdk_dem_cli_continue";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  io::write_file_atomic(dir / "s.toml", kStudy);
+  const std::string run = cli() + " dem run " + (dir / "s.toml").string() + " -q --set dem.write_contacts=false";
+  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + (dir / "straight").string() + " > /dev/null").c_str())), 0);
+  ASSERT_EQ(WEXITSTATUS(std::system((run + " --duration_s 0.005 -o " + (dir / "cut").string() + " > /dev/null").c_str())), 0);
+  ASSERT_EQ(WEXITSTATUS(std::system((run + " -o " + (dir / "cut").string() + " --restart " +
+                                     (dir / "cut" / "checkpoint.bin").string() + " > /dev/null").c_str())),
+            0);
+  const std::string straight = io::read_file(dir / "straight" / "timeseries.csv");
+  EXPECT_EQ(io::read_file(dir / "cut" / "timeseries.csv"), straight);
+  EXPECT_GT(std::count(straight.begin(), straight.end(), '\n'), 10);
+  const auto a = nlohmann::json::parse(io::read_file(dir / "straight" / "summary.json"));
+  const auto b = nlohmann::json::parse(io::read_file(dir / "cut" / "summary.json"));
+  EXPECT_EQ(a["state_hash"], b["state_hash"]);
+  EXPECT_EQ(b["status"], "completed");
+  std::filesystem::remove_all(dir);
+}
+
+// A blow-up stops the run cleanly: exit 1, the series so far and a summary that says "failed".
+TEST(DemCli, ABlowUpWritesTheSeriesAndAFailedSummary) {
+  const auto dir = std::filesystem::temp_directory_path() / "tdk_dem_cli_blowup";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::string study = kStudy;
+  const std::string at = "radius_mm = 1\n";
+  study.replace(study.find(at), at.size(), at + "velocity_m_per_s = [400, 0, 0]\n");  // 4 mm per 10 us step, all alike
+  io::write_file_atomic(dir / "s.toml", study);
+  const std::string cmd = cli() + " dem run " + (dir / "s.toml").string() + " -q -o " + (dir / "out").string() +
+                          " > /dev/null 2> " + (dir / "err.txt").string();
+  EXPECT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1);
+  EXPECT_NE(io::read_file(dir / "err.txt").find("blow-up"), std::string::npos) << io::read_file(dir / "err.txt");
+  const auto j = nlohmann::json::parse(io::read_file(dir / "out" / "summary.json"));
+  EXPECT_EQ(j["status"], "failed");
+  EXPECT_NE(j["message"].get<std::string>().find("no checkpoint"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "timeseries.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "run.json"));
   std::filesystem::remove_all(dir);
 }
 

@@ -97,7 +97,7 @@ TEST(MeshCheckpoint, MovingMeshWithTangentialHistoryContinuesBitIdentically) {
   }
   const auto file = std::filesystem::temp_directory_path() / "tdk_walls_mesh_checkpoint.bin";
   save_checkpoint(file, b, 7);
-  State c = load_checkpoint(file, 7);
+  State c = load_checkpoint(file, 7, m);
   EXPECT_EQ(c.mesh_walls.history.size(), b.mesh_walls.history.size());
   State d = c;
   ASSERT_TRUE(advance(m, c, n - n / 2));
@@ -116,7 +116,7 @@ TEST(MeshCheckpoint, MovingMeshWithTangentialHistoryContinuesBitIdentically) {
   bytes[7] = '1';
   io::write_file_atomic(file, bytes);
   try {
-    load_checkpoint(file, 7);
+    load_checkpoint(file, 7, m);
     ADD_FAILURE() << "a format-01 checkpoint was accepted";
   } catch (const RuntimeError& e) {
     EXPECT_NE(std::string(e.what()).find("format version 01"), std::string::npos) << e.what();

@@ -20,12 +20,10 @@ struct BenchCase {
   std::vector<ParticleInit> particles;
 };
 
-/// The peer case built around `particles` (normally read_particle_csv(default_bed_path())).
+/// The peer case built around `particles` (normally the bed of shared/bench/settled_bed_20k.csv,
+/// whose path the caller resolves: the engine reads no file it is not given).
 /// `tiles` > 1 lays tiles x tiles copies of the bed side by side in x and y (the box widened to
 /// tiles x 40 mm on each side): 7 tiles of the 20,000-sphere bed give 980,000 spheres.
 BenchCase peer_bench_case(std::vector<ParticleInit> particles, int tiles = 1);
-
-/// shared/bench/settled_bed_20k.csv: $TDK_SHARED_DIR, else the first shared/ folder above the source tree.
-std::filesystem::path default_bed_path();
 
 }  // namespace tdk::dem

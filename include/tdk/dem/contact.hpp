@@ -4,39 +4,27 @@
 // forces and torques. Particle–particle and particle–wall contacts both go through
 // `contact_forces<Normal, Rolling>()`, so a model written once serves both.
 //
-// ---------------------------------------------------------------------------------------------
-// HOW A MODEL PLUGS IN (for the dem-models branch: JKR, EEPA, linear, EPSD, bonds)
-// ---------------------------------------------------------------------------------------------
-// 1. The force law itself is a pure function in include/tdk/dem/models/<name>.hpp (no engine types
-//    needed). Here, wrap it in a *policy*: a struct with static members, like HertzNormal below:
-//      static constexpr bool kUsesAux;        // true: the model keeps per-contact history in `aux`
-//      static bool touching(const PairParams&, double delta, double r_eff, const double* aux);
-//                                             // is the contact active? (JKR: down to -delta_c, hysteretic)
-//      static NormalOut eval(const PairParams&, const NormalIn&, double* aux);  // forces + stiffnesses
-//      static double energy(const PairParams&, double delta, double r_eff, const double* aux);  // J
-//      static void reset(double* aux);        // the contact opened: forget history
-//    A rolling model is a policy with `static Vec3 torque(const PairParams&, const RollingIn&, double* aux)`
-//    (the torque on body i; body j gets the opposite), like CdtRolling.
-// 2. Add the enum value (NormalModel / RollingModel), the model's parameters as a member of
-//    PairParams (in the block marked "dem-models"), and, when the model acts at a gap (JKR), set
-//    `PairParams::interaction_gap` so the neighbour list reaches that far.
-// 3. Add one `case` per (normal, rolling) combination to `dispatch_pair_kernel()` in
-//    src/dem/forces.cpp: each combination is its own template instance, so Hertz–Mindlin + CDT stays
-//    free of model branches in the hot loop. A study whose pairs all use one combination runs that
-//    instance alone; a study mixing combinations runs the per-contact switch (`kMixed`).
-// 4. Per-contact history: `ContactAux` has kAuxDoubles doubles per list entry, allocated only when
-//    a pair's model has kUsesAux (Hertz–Mindlin + CDT never touches it). It survives every neighbour-
-//    list rebuild and re-sort exactly like the tangential history (src/dem/neighbor.cpp remaps both).
-//    Slots: EEPA [0] = largest overlap, [1] = plastic overlap; JKR [0] = 1 while in contact;
-//    EPSD [1..3] = the rolling spring torque (shared by any normal model). Grow kAuxDoubles if needed.
-// 5. Study-file keys: every pair key is parsed in ONE function, `parse_pair_models()` in
-//    src/dem/spec.cpp, in the block marked "model keys". Add a model's keys there (units in names:
-//    `surface_energy_J_per_m2`, `kn_N_per_m`), nowhere else.
-// 6. Bonds (Potyondy & Cundall 2004) are not neighbour-list contacts: they are a persistent list
-//    with their own state, computed by a separate pass `add_bond_forces()` hooked into step() in
-//    src/dem/engine.cpp (it must add forces in a fixed order: serially over the bond list, or per
-//    fixed block, never in thread order). Triangle-mesh walls likewise join the wall pass in
-//    src/dem/forces.cpp (`wall_contacts()`), calling contact_forces() with r_j = 0.
+// HOW A MODEL PLUGS IN
+// A contact is split by role, as LAMMPS GRANULAR splits it: the normal law (elastic force, adhesion,
+// the stiffnesses the other roles use), the damping law (the dashpot coefficient from the restitution,
+// models/common.hpp), the tangential law (the Coulomb-capped spring, models/tangential.hpp) and the
+// rolling law. Each normal and rolling law is a policy, a struct of static members, in one file:
+//   static constexpr NormalModel kId; static constexpr const char* kKeyword;   // "hertz": study key value
+//   static constexpr bool kUsesAux;        // true: the model keeps per-contact history in `aux`
+//   static bool touching(const PairParams&, double delta, double r_eff, const double* aux);
+//   static NormalOut eval(const PairParams&, const NormalIn&, double* aux);  // forces + stiffnesses
+//   static double energy(const PairParams&, double delta, double r_eff, const double* aux);  // J
+//   static void reset(double* aux);        // the contact opened: forget history
+//   static DampingModel default_damping(const PairParams&);  // when the study names none
+//   static double interaction_gap(const PairParams&);        // > 0 when it acts across a gap (JKR)
+// (a rolling law: kId, kKeyword, kUsesAux and `static Vec3 torque(const PairParams&, const RollingIn&,
+// double* aux)`, the torque on body i). Adding a law takes its file, its enum value, its parameters as
+// a member of PairParams, and one entry in the table of tdk/dem/contact_models.hpp, which dispatches
+// every (normal, rolling) pair. Its study keys are read in parse_pair_models() (src/dem/spec.cpp).
+// Hertz-Mindlin with no or CDT rolling also has a batched kernel instance (src/dem/forces.cpp).
+// Per-contact history: ContactAux has kAuxDoubles doubles per list entry, allocated only when a pair's
+// model has kUsesAux; it survives every neighbour-list rebuild like the tangential history. Slots:
+// EEPA [0] = largest overlap; JKR [0] = 1 while in contact; EPSD [1..3] = the rolling spring torque.
 // ---------------------------------------------------------------------------------------------
 //
 // Conventions (the same as include/tdk/dem/models/common.hpp on the dem-models branch):
@@ -50,6 +38,7 @@
 #include "tdk/dem/models/jkr.hpp"
 #include "tdk/dem/models/linear.hpp"
 #include "tdk/dem/models/rolling_epsd.hpp"
+#include "tdk/dem/models/tangential.hpp"
 #include "tdk/dem/vec3.hpp"
 
 namespace tdk::dem {
@@ -58,6 +47,8 @@ namespace tdk::dem {
 enum class NormalModel : std::uint8_t { kHertz, kLinear, kJkr, kEepa };
 /// The rolling-resistance law of a material pair.
 enum class RollingModel : std::uint8_t { kNone, kCdt, kEpsd };
+/// The damping law of a material pair (models/common.hpp); kAuto: the normal law's default.
+enum class DampingModel : std::uint8_t { kHertzMindlin, kLinear, kAuto };
 
 /// Number of per-contact history doubles a model may keep besides the tangential displacement.
 inline constexpr int kAuxDoubles = 4;
@@ -70,6 +61,7 @@ struct ContactAux {
 struct PairParams {
   NormalModel normal = NormalModel::kHertz;
   RollingModel rolling = RollingModel::kNone;
+  DampingModel damping = DampingModel::kAuto;  ///< finalize_pair resolves kAuto to the normal law's default
   // Inputs (study file).
   double restitution = 0.5;       ///< normal coefficient of restitution e in (0, 1]
   double friction = 0.5;          ///< sliding friction coefficient mu >= 0
@@ -82,12 +74,12 @@ struct PairParams {
   double hertz_k = 0.0;       ///< (4/3) E* (Pa): f = hertz_k sqrt(R* delta) delta
   double sn_coef = 0.0;       ///< 2 E* (Pa): Sn = sn_coef sqrt(R* delta)
   double st_coef = 0.0;       ///< 8 G* (Pa): St = st_coef sqrt(R* delta)
-  double damp_coef = 0.0;     ///< -2 sqrt(5/6) beta >= 0: gamma = damp_coef sqrt(S m*)
+  double damp_coef = 0.0;     ///< the damping law's c >= 0: gamma = damp_coef sqrt(S m*) (-2 sqrt(5/6) beta for Hertz-Mindlin)
   double st_sn_sqrt = 0.0;    ///< sqrt(St / Sn) = sqrt(4 G* / E*), so gamma_t = gamma_n st_sn_sqrt
 
   // ---- dem-models: parameters of further models (policies in tdk/dem/models/policies.hpp) ----
-  models::LinearParams linear;  ///< kLinear: kn, kt, ...; its restitution is taken from `restitution`
-  models::JkrParams jkr;        ///< kJkr: work_of_adhesion; e_eff/restitution come from the pair, and
+  models::LinearParams linear;  ///< kLinear: kn, kt, ...; its damping is taken from `damp_coef`
+  models::JkrParams jkr;        ///< kJkr: work_of_adhesion; e_eff/damping come from the pair, and
                                 ///< r_eff = the largest R* expected (m), used only to size interaction_gap
   models::EepaParams eepa;      ///< kEepa: k1 (0: from E*), plasticity_ratio, n, chi, f0, surface_energy, ...
   models::EpsdParams epsd;      ///< kEpsd: mu_r, eta_r, f_full
@@ -96,7 +88,7 @@ struct PairParams {
 /// beta = ln e / sqrt(ln^2 e + pi^2) (Tsuji et al. 1992, as EDEM and LIGGGHTS write it). 0 < e <= 1.
 double restitution_beta(double restitution);
 
-/// Fills the derived members of `p` from its inputs.
+/// Fills the derived members of `p` from its inputs (and resolves damping kAuto).
 void finalize_pair(PairParams& p);
 
 /// What the kernel tells a normal model about one contact.
@@ -120,12 +112,16 @@ struct NormalOut {
 /// Hertz normal force with damping from restitution; Mindlin no-slip tangential stiffness
 /// (Hertz 1882; Mindlin 1949; Tsuji et al. 1992; the form of EDEM's "Hertz-Mindlin (no slip)").
 struct HertzNormal {
+  static constexpr NormalModel kId = NormalModel::kHertz;
+  static constexpr const char* kKeyword = "hertz";
   static constexpr bool kUsesAux = false;
+  static DampingModel default_damping(const PairParams&) { return DampingModel::kHertzMindlin; }
+  static double interaction_gap(const PairParams&) { return 0.0; }
   static bool touching(const PairParams&, double delta, double, const double*) { return delta > 0.0; }
   static NormalOut eval(const PairParams& p, const NormalIn& in, double*) {
     const double a = std::sqrt(in.r_eff * in.delta);  // contact radius, a = sqrt(R* delta)
     const double sn = p.sn_coef * a;                    // Sn = 2 E* sqrt(R* delta)
-    const double gn = p.damp_coef * std::sqrt(sn * in.m_eff);  // 2 sqrt(5/6) |beta| sqrt(Sn m*)
+    const double gn = models::dashpot(p.damp_coef, sn, in.m_eff);  // 2 sqrt(5/6) |beta| sqrt(Sn m*)
     NormalOut o;
     o.fn_elastic = p.hertz_k * a * in.delta;           // (4/3) E* sqrt(R*) delta^(3/2)
     o.fn = o.fn_elastic + gn * in.delta_dot;
@@ -156,6 +152,8 @@ struct RollingIn {
 };
 
 struct NoRolling {
+  static constexpr RollingModel kId = RollingModel::kNone;
+  static constexpr const char* kKeyword = "none";
   static constexpr bool kUsesAux = false;
   static Vec3 torque(const PairParams&, const RollingIn&, double*) { return {}; }
 };
@@ -164,6 +162,8 @@ struct NoRolling {
 /// angular velocity in the tangent plane (LIGGGHTS `rolling_friction cdt`; EDEM's type A after
 /// Sakaguchi et al. 1993, with R* in place of R_i). No torque while the bodies do not roll.
 struct CdtRolling {
+  static constexpr RollingModel kId = RollingModel::kCdt;
+  static constexpr const char* kKeyword = "cdt";
   static constexpr bool kUsesAux = false;
   static Vec3 torque(const PairParams& p, const RollingIn& in, double*) {
     const Vec3 w = in.w_rel - dot(in.w_rel, in.n) * in.n;
@@ -206,22 +206,9 @@ template <class Normal, class Rolling>
 
   const NormalOut no = Normal::eval(p, NormalIn{c.delta, -vn, c.r_eff, c.m_eff}, aux);
 
-  // Tangential history: keep its length, turn it into the current tangent plane, add v_t dt.
-  const double s2 = norm2(shear);
-  if (s2 > 0.0) {
-    const Vec3 sp = shear - dot(shear, c.n) * c.n;
-    const double sp2 = norm2(sp);
-    shear = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
-  }
-  shear += dt * vt;
-  Vec3 ft = -no.kt * shear - no.ct * vt;
-  const double lim = p.friction * no.mu_load;
-  const double ft2 = norm2(ft);
-  if (ft2 > lim * lim) {
-    // Coulomb: slide at the limit; the spring alone carries it (Cundall & Strack 1979).
-    ft *= lim / std::sqrt(ft2);
-    shear = no.kt > 0.0 ? (-1.0 / no.kt) * ft : Vec3{};
-  }
+  // Tangential role: the history turned into the current tangent plane, then the capped spring.
+  models::rotate_history(shear, c.n);
+  const Vec3 ft = models::tangential_force(shear, vt, dt, no.kt, no.ct, p.friction * no.mu_load);
 
   ContactOut o;
   o.f = no.fn * c.n + ft;
@@ -236,10 +223,9 @@ template <class Normal, class Rolling>
   return o;
 }
 
-/// The (normal, rolling) combination of a pair, one template instance each (see dispatch above).
+/// The kernel a pair runs in: the batched Hertz-Mindlin instances (no or CDT rolling), or the
+/// per-contact dispatch of contact_models.hpp for every other (normal, rolling) pair.
 enum class ModelCombo : std::uint8_t { kHertzNone, kHertzCdt, kMixed };
 ModelCombo combo_of(const PairParams& p);
-/// Does the pair's model keep ContactAux history? (Add each new model's kUsesAux in model.cpp.)
-bool pair_uses_aux(const PairParams& p);
 
 }  // namespace tdk::dem

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tdk/dem/model.hpp"
@@ -63,10 +64,15 @@ struct TimeStepCheck {
 };
 TimeStepCheck check_time_step(const Model& model, const State& s, double impact_speed);
 
-/// Writes every part of the state (binary, little-endian host layout) atomically; load_checkpoint
-/// restores it so that a run continues bit-identically. `tag` (e.g. the study hash) is stored and
-/// checked on load. Throws RuntimeError on I/O failure or a mismatched/corrupt file.
+/// Checkpoints: every part of the state (binary, little-endian host layout), so that a restored run
+/// continues bit-identically. Layout: "TDKDEM03", `tag` (u64: what a state must match to continue a
+/// study, e.g. checkpoint_tag()), the payload, and FNV-1a 64 of every byte before it (u64).
+/// Loading checks the magic, the version, the checksum, the tag, and every index and count inside
+/// against `model`, and throws RuntimeError naming the file (`name`) and what is wrong: a damaged file
+/// is refused as corrupt, never used. save_checkpoint writes atomically.
+std::string encode_checkpoint(const State& s, std::uint64_t tag);
+State decode_checkpoint(std::string_view bytes, std::uint64_t tag, const Model& model, const std::string& name);
 void save_checkpoint(const std::filesystem::path& file, const State& s, std::uint64_t tag);
-State load_checkpoint(const std::filesystem::path& file, std::uint64_t tag);
+State load_checkpoint(const std::filesystem::path& file, std::uint64_t tag, const Model& model);
 
 }  // namespace tdk::dem

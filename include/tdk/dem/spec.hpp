@@ -30,6 +30,11 @@ struct DemSpec {
 /// Relative file names (particle CSV) resolve against `base_dir`.
 DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, std::uint64_t seed);
 
+/// What a checkpoint must match to continue this study (particle count and radii, time step, skin,
+/// materials, walls, bonds, holds, meshes): FNV-1a 64 of their text. The duration and the output
+/// schedule are not in it, so a restart may run longer or write differently.
+std::uint64_t checkpoint_tag(const DemSpec& spec);
+
 /// Checks that need the whole spec (grid size, time step); records problems on `root`'s keys.
 /// Returns warnings (dt above 20 % of the Rayleigh time, few steps per collision).
 std::vector<std::string> validate_dem_spec(const DemSpec& spec, io::Section root);

@@ -40,6 +40,22 @@ inline double hm_beta(double restitution) {
 /// restitution is exactly e (the solution of m x'' + c x' + k x = 0 over half a damped period).
 inline double linear_damping_ratio(double restitution) { return -hm_beta(restitution); }
 
+// ---- The damping role: a dashpot gamma = c sqrt(S m*) (N s/m) on the tangent stiffness S (N/m)
+// that the normal or tangential law reports, with a dimensionless c set from the restitution e ----
+
+/// Hertz-Mindlin damping, c = -2 sqrt(5/6) beta (Tsuji et al. 1992, as EDEM's Hertz-Mindlin).
+struct HertzMindlinDamping {
+  static constexpr const char* kKeyword = "hertz-mindlin";
+  static double coefficient(double restitution) { return -2.0 * std::sqrt(5.0 / 6.0) * hm_beta(restitution); }
+};
+/// Linear-oscillator damping, c = 2 zeta = -2 beta: exactly restitution e for a linear spring.
+struct LinearDamping {
+  static constexpr const char* kKeyword = "linear";
+  static double coefficient(double restitution) { return -2.0 * hm_beta(restitution); }
+};
+/// gamma = c sqrt(S m*) (N s/m).
+inline double dashpot(double c, double stiffness, double m_eff) { return c * std::sqrt(stiffness * m_eff); }
+
 /// What a normal force law returns for one contact at one instant.
 struct NormalForce {
   double fn = 0.0;         ///< total normal force, elastic + adhesive + damping (N), > 0 repulsive

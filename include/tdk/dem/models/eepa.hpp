@@ -28,8 +28,8 @@
 // it gives does not depend on the impact speed. LIGGGHTS-PUBLIC's normal_model_edinburgh evaluates
 // gamma_n = sqrt(4 m* k1 / (1 + (pi/ln e)^2)) with the k1 of the d^(3/2) law, in N m^-3/2: its
 // "damping coefficient" then has units kg^(1/2) N^(1/2) m^(-3/4), not N s/m, so the restitution it
-// produces changes with the unit system and with the impact speed. For n = 1, S = k and tdk uses the
-// exact linear-oscillator ratio (linear_damping_ratio) instead of the sqrt(5/6) Hertz factor.
+// produces changes with the unit system and with the impact speed. For n = 1, S = k and tdk's default
+// damping is the exact linear-oscillator one (LinearDamping) instead of the sqrt(5/6) Hertz factor.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -47,7 +47,7 @@ struct EepaParams {
   double f0 = 0.0;              ///< constant pull-off force (N), paper's sign: < 0 attracts
   double surface_energy = 0.0;  ///< dgamma (J/m^2), >= 0
   double r_eff = 0.0;           ///< R* (m), > 0
-  double restitution = 1.0;     ///< e in (0, 1] for the dashpot
+  double damping = 0.0;         ///< dashpot coefficient c (common.hpp's damping role): Hertz-Mindlin, linear for n = 1
   double tangential_stiffness_multiplier = 1.0;  ///< kt = multiplier * 8 G* sqrt(R* d)
 
   double k2() const { return k1 / (1.0 - plasticity_ratio); }
@@ -112,9 +112,7 @@ inline NormalForce eepa_normal(const EepaParams& p, EepaState& s, double delta, 
   // Dimensionally consistent dashpot (see the header comment).
   out.fn_elastic = p.f0 + f;
   out.stiffness = p.n * k_branch * std::pow(delta, p.n - 1.0);
-  const double ratio = (p.n == 1.0) ? 2.0 * linear_damping_ratio(p.restitution)
-                                    : -2.0 * std::sqrt(5.0 / 6.0) * hm_beta(p.restitution);
-  out.fn = out.fn_elastic + ratio * std::sqrt(out.stiffness * m_eff) * delta_dot;
+  out.fn = out.fn_elastic + dashpot(p.damping, out.stiffness, m_eff) * delta_dot;
   out.contact_radius = std::sqrt(p.r_eff * delta);
   return out;
 }

@@ -29,7 +29,7 @@ struct JkrParams {
   double e_eff = 0.0;    ///< E* (Pa), > 0
   double r_eff = 0.0;    ///< R* (m), > 0
   double work_of_adhesion = 0.0;  ///< W (J/m^2), >= 0 (see the convention above)
-  double restitution = 1.0;       ///< damping as Hertz–Mindlin with Sn = 2 E* a, e in (0, 1]
+  double damping = 0.0;           ///< dashpot coefficient c (common.hpp's damping role) on Sn = 2 E* a
 };
 
 /// Pull-off force magnitude (3/2) pi W R* (N) (Johnson et al. 1971).
@@ -81,8 +81,8 @@ struct JkrState {
 };
 
 /// JKR normal force for overlap delta (m, may be negative while a neck holds), approach rate
-/// delta_dot (m/s), effective mass m_eff (kg). Updates the neck state. Damping is the Hertz–Mindlin
-/// form -2 sqrt(5/6) beta sqrt(Sn m*) with Sn = 2 E* a (EDEM HM+JKR).
+/// delta_dot (m/s), effective mass m_eff (kg). Updates the neck state. Damping c sqrt(Sn m*) with
+/// Sn = 2 E* a (EDEM HM+JKR with c = HertzMindlinDamping's).
 inline NormalForce jkr_normal(const JkrParams& p, JkrState& s, double delta, double delta_dot, double m_eff) {
   NormalForce out;
   if (delta > 0.0) s.bonded = true;
@@ -92,7 +92,7 @@ inline NormalForce jkr_normal(const JkrParams& p, JkrState& s, double delta, dou
   out.contact_radius = a;
   out.fn_elastic = jkr_force_of_radius(p, a);
   out.stiffness = 2.0 * p.e_eff * a;
-  const double cn = -2.0 * std::sqrt(5.0 / 6.0) * hm_beta(p.restitution) * std::sqrt(out.stiffness * m_eff);
+  const double cn = dashpot(p.damping, out.stiffness, m_eff);
   out.fn = out.fn_elastic + cn * delta_dot;
   return out;
 }

@@ -13,19 +13,16 @@ namespace tdk::dem::models {
 struct LinearParams {
   double kn = 0.0;           ///< normal stiffness (N/m), > 0
   double kt = 0.0;           ///< tangential stiffness (N/m), >= 0; 2/7 kn matches the normal period of a sphere
-  double restitution = 1.0;  ///< normal coefficient of restitution e in (0, 1]
+  double damping = 0.0;      ///< dashpot coefficient c (common.hpp): LinearDamping's 2 zeta gives restitution e exactly
   double tangential_damping_fraction = 1.0;  ///< ct / (2 zeta sqrt(kt m*)), >= 0
   bool allow_tension = false;  ///< false: the dashpot may not pull (fn clamped at 0), as LIGGGHTS/EDEM
 };
 
-/// Normal damping coefficient cn = 2 zeta sqrt(kn m*) (N s/m), zeta from e (linear_damping_ratio).
-inline double linear_normal_damping(const LinearParams& p, double m_eff) {
-  return 2.0 * linear_damping_ratio(p.restitution) * std::sqrt(p.kn * m_eff);
-}
-/// Tangential damping coefficient ct (N s/m), the same damping ratio applied to kt.
+/// Normal damping coefficient cn = c sqrt(kn m*) (N s/m).
+inline double linear_normal_damping(const LinearParams& p, double m_eff) { return dashpot(p.damping, p.kn, m_eff); }
+/// Tangential damping coefficient ct (N s/m), the same coefficient on kt, times the fraction.
 inline double linear_tangential_damping(const LinearParams& p, double m_eff) {
-  return p.tangential_damping_fraction * 2.0 * linear_damping_ratio(p.restitution) *
-         std::sqrt(p.kt * m_eff);
+  return dashpot(p.tangential_damping_fraction * p.damping, p.kt, m_eff);
 }
 
 /// Normal force of the linear spring-dashpot. delta >= 0 (m), delta_dot > 0 approaching (m/s),
@@ -42,7 +39,7 @@ inline NormalForce linear_normal(const LinearParams& p, double delta, double del
 /// Contact duration of an undamped-start linear impact, pi / sqrt(kn/m* - (cn/2m*)^2) (s).
 inline double linear_contact_time(const LinearParams& p, double m_eff) {
   const double w0 = std::sqrt(p.kn / m_eff);
-  const double z = linear_damping_ratio(p.restitution);
+  const double z = 0.5 * p.damping;
   return std::numbers::pi / (w0 * std::sqrt(1.0 - z * z));
 }
 

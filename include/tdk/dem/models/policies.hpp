@@ -1,7 +1,8 @@
 #pragma once
-// The dem-models contact laws as engine policies (the interface of tdk/dem/contact.hpp): linear
-// spring-dashpot, JKR and EEPA normal laws, EPSD rolling resistance. Each wraps the pure force law
-// of include/tdk/dem/models/<name>.hpp, so the engine and the closed-form tests run the same code.
+// Contact laws as engine policies (the interface of tdk/dem/contact.hpp): linear spring-dashpot, JKR
+// and EEPA normal laws, EPSD rolling resistance. Each wraps the pure force law of
+// include/tdk/dem/models/<name>.hpp, so the engine and the closed-form tests run the same code; the
+// table of tdk/dem/contact_models.hpp dispatches them.
 // Per-contact history (ContactAux): JKR [0] = 1 while a neck holds; EEPA [0] = largest overlap (m);
 // EPSD [1..3] = rolling spring torque (N m).
 #include <algorithm>
@@ -20,11 +21,15 @@ namespace tdk::dem {
 
 /// Linear spring-dashpot (Cundall & Strack 1979); tangential spring kt, damped like the normal.
 struct LinearNormal {
+  static constexpr NormalModel kId = NormalModel::kLinear;
+  static constexpr const char* kKeyword = "linear";
   static constexpr bool kUsesAux = false;
+  static DampingModel default_damping(const PairParams&) { return DampingModel::kLinear; }
+  static double interaction_gap(const PairParams&) { return 0.0; }
   static bool touching(const PairParams&, double delta, double, const double*) { return delta > 0.0; }
   static NormalOut eval(const PairParams& p, const NormalIn& in, double*) {
     models::LinearParams q = p.linear;
-    q.restitution = p.restitution;
+    q.damping = p.damp_coef;
     const models::NormalForce f = models::linear_normal(q, in.delta, in.delta_dot, in.m_eff);
     NormalOut o;
     o.fn = f.fn;
@@ -44,13 +49,24 @@ struct LinearNormal {
 /// JKR (Johnson et al. 1971) with W = p.jkr.work_of_adhesion; tangential as Hertz–Mindlin with
 /// St = 8 G* a; Coulomb load fn + 2 Fc (Thornton & Yin 1991: friction vanishes at pull-off).
 struct JkrNormal {
+  static constexpr NormalModel kId = NormalModel::kJkr;
+  static constexpr const char* kKeyword = "jkr";
   static constexpr bool kUsesAux = true;
+  static DampingModel default_damping(const PairParams&) { return DampingModel::kHertzMindlin; }
   static models::JkrParams params(const PairParams& p, double r_eff) {
     models::JkrParams q = p.jkr;
     q.e_eff = p.e_star;
     q.r_eff = r_eff;
-    q.restitution = p.restitution;
+    q.damping = p.damp_coef;
     return q;
+  }
+  /// A neck holds out to a gap |delta_c|, largest for the largest R* (p.jkr.r_eff), so the neighbour
+  /// list must reach that far.
+  static double interaction_gap(const PairParams& p) {
+    if (!(p.jkr.r_eff > 0.0 && p.e_star > 0.0)) return 0.0;
+    models::JkrParams q = p.jkr;
+    q.e_eff = p.e_star;
+    return -models::jkr_break_overlap(q);
   }
   static bool touching(const PairParams& p, double delta, double r_eff, const double* aux) {
     if (aux && aux[0] != 0.0) return delta >= models::jkr_break_overlap(params(p, r_eff));
@@ -65,7 +81,7 @@ struct JkrNormal {
     o.fn = f.fn;
     o.fn_elastic = f.fn_elastic;
     o.kt = p.st_coef * f.contact_radius;  // St = 8 G* a
-    o.ct = p.damp_coef * std::sqrt(o.kt * in.m_eff);
+    o.ct = models::dashpot(p.damp_coef, o.kt, in.m_eff);
     o.mu_load = std::max(0.0, f.fn + 2.0 * models::jkr_pull_off_force(q));
     o.kn = f.stiffness;
     return o;
@@ -90,11 +106,18 @@ struct JkrNormal {
 /// 2 E* R* for n = 1 (LIGGGHTS normal_model_edinburgh). Coulomb load fn - f_min (>= 0), so friction
 /// acts in tension down to the pull-off force (as Lokisphere/LIGGGHTS-EEPA).
 struct EepaNormal {
+  static constexpr NormalModel kId = NormalModel::kEepa;
+  static constexpr const char* kKeyword = "eepa";
   static constexpr bool kUsesAux = true;
+  /// Linear-oscillator damping for the linear law (n = 1), Hertz-Mindlin otherwise (eepa.hpp).
+  static DampingModel default_damping(const PairParams& p) {
+    return p.eepa.n == 1.0 ? DampingModel::kLinear : DampingModel::kHertzMindlin;
+  }
+  static double interaction_gap(const PairParams&) { return 0.0; }
   static models::EepaParams params(const PairParams& p, double r_eff) {
     models::EepaParams q = p.eepa;
     q.r_eff = r_eff;
-    q.restitution = p.restitution;
+    q.damping = p.damp_coef;
     if (!(q.k1 > 0.0)) q.k1 = q.n == 1.0 ? 2.0 * p.e_star * r_eff : 4.0 / 3.0 * p.e_star * std::sqrt(r_eff);
     return q;
   }
@@ -108,8 +131,7 @@ struct EepaNormal {
     o.fn = f.fn;
     o.fn_elastic = f.fn_elastic;
     o.kt = models::eepa_tangential_stiffness(q, p.g_star, in.delta);
-    const double ratio = q.n == 1.0 ? 2.0 * models::linear_damping_ratio(q.restitution) : p.damp_coef;
-    o.ct = ratio * std::sqrt(o.kt * in.m_eff);
+    o.ct = models::dashpot(p.damp_coef, o.kt, in.m_eff);
     const double f_min = q.f0 - models::eepa_adhesion(q, st.delta_max).drop;
     o.mu_load = std::max(0.0, f.fn - f_min);
     o.kn = f.stiffness;
@@ -132,6 +154,8 @@ struct EepaNormal {
 
 /// EPSD rolling resistance (Ai et al. 2011, type C), spring torque in aux[1..3].
 struct EpsdRolling {
+  static constexpr RollingModel kId = RollingModel::kEpsd;
+  static constexpr const char* kKeyword = "epsd";
   static constexpr bool kUsesAux = true;
   static Vec3 torque(const PairParams& p, const RollingIn& in, double* aux) {
     if (!aux) return {};
@@ -153,60 +177,5 @@ struct EpsdRolling {
     return {t.x(), t.y(), t.z()};
   }
 };
-
-// ---- Per-contact dispatch over (normal, rolling), for the engine's mixed-model kernel ----
-
-template <class Normal>
-inline ContactOut contact_with_rolling(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
-  switch (p.rolling) {
-    case RollingModel::kNone: return contact_forces<Normal, NoRolling>(p, c, dt, shear, aux);
-    case RollingModel::kCdt: return contact_forces<Normal, CdtRolling>(p, c, dt, shear, aux);
-    case RollingModel::kEpsd: return contact_forces<Normal, EpsdRolling>(p, c, dt, shear, aux);
-  }
-  return {};
-}
-/// One contact's forces with whatever models its pair names.
-inline ContactOut models_contact(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
-  switch (p.normal) {
-    case NormalModel::kHertz: return contact_with_rolling<HertzNormal>(p, c, dt, shear, aux);
-    case NormalModel::kLinear: return contact_with_rolling<LinearNormal>(p, c, dt, shear, aux);
-    case NormalModel::kJkr: return contact_with_rolling<JkrNormal>(p, c, dt, shear, aux);
-    case NormalModel::kEepa: return contact_with_rolling<EepaNormal>(p, c, dt, shear, aux);
-  }
-  return {};
-}
-inline bool models_touching(const PairParams& p, double delta, double r_eff, const double* aux) {
-  switch (p.normal) {
-    case NormalModel::kHertz: return HertzNormal::touching(p, delta, r_eff, aux);
-    case NormalModel::kLinear: return LinearNormal::touching(p, delta, r_eff, aux);
-    case NormalModel::kJkr: return JkrNormal::touching(p, delta, r_eff, aux);
-    case NormalModel::kEepa: return EepaNormal::touching(p, delta, r_eff, aux);
-  }
-  return false;
-}
-inline double models_energy(const PairParams& p, double delta, double r_eff, const double* aux) {
-  switch (p.normal) {
-    case NormalModel::kHertz: return HertzNormal::energy(p, delta, r_eff, aux);
-    case NormalModel::kLinear: return LinearNormal::energy(p, delta, r_eff, aux);
-    case NormalModel::kJkr: return JkrNormal::energy(p, delta, r_eff, aux);
-    case NormalModel::kEepa: return EepaNormal::energy(p, delta, r_eff, aux);
-  }
-  return 0.0;
-}
-inline bool models_uses_aux(const PairParams& p) {
-  bool aux = false;
-  switch (p.normal) {
-    case NormalModel::kHertz: aux = HertzNormal::kUsesAux; break;
-    case NormalModel::kLinear: aux = LinearNormal::kUsesAux; break;
-    case NormalModel::kJkr: aux = JkrNormal::kUsesAux; break;
-    case NormalModel::kEepa: aux = EepaNormal::kUsesAux; break;
-  }
-  switch (p.rolling) {
-    case RollingModel::kNone: return aux || NoRolling::kUsesAux;
-    case RollingModel::kCdt: return aux || CdtRolling::kUsesAux;
-    case RollingModel::kEpsd: return aux || EpsdRolling::kUsesAux;
-  }
-  return aux;
-}
 
 }  // namespace tdk::dem

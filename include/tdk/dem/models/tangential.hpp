@@ -1,29 +1,43 @@
 #pragma once
-// A tangential spring-dashpot with a Coulomb limit on an accumulated displacement history
-// (Cundall & Strack 1979; the form EDEM's Hertz–Mindlin uses with St = 8 G* a). The caller owns the
-// history vector and keeps it in the current tangent plane (rotating it when the normal turns);
-// this function only adds the increment, evaluates the force and rescales at the limit.
-#include <Eigen/Core>
+// The tangential role: a spring-dashpot on an accumulated displacement history with a Coulomb limit
+// (Cundall & Strack 1979; the form EDEM's Hertz-Mindlin uses with St = 8 G* a). This is the code the
+// engine runs for every contact (contact_forces() in tdk/dem/contact.hpp; the batched Hertz-Mindlin
+// kernel repeats it lane by lane and is tested bit for bit against it), and the code the closed-form
+// oblique-impact tests run.
+#include <cmath>
+
+#include "tdk/dem/vec3.hpp"
 
 namespace tdk::dem::models {
 
-/// Tangential force on body i for one step.
-/// xi (m): history, updated in place (xi += vt dt, then rescaled if sliding);
-/// vt (m/s): relative tangential velocity of i's contact point with respect to j's;
-/// kt (N/m), ct (N s/m): stiffness and damping; mu_fn (N): Coulomb limit mu |Fn| (>= 0).
-/// Returns the force on i (N) and sets `sliding` when the limit was hit. At the limit the history is
-/// set to the spring length that gives the limit force (xi = -F/kt), so unloading is elastic from there.
-inline Eigen::Vector3d tangential_force(Eigen::Vector3d& xi, const Eigen::Vector3d& vt, double dt, double kt,
-                                        double ct, double mu_fn, bool& sliding) {
-  xi += vt * dt;
-  Eigen::Vector3d f = -kt * xi - ct * vt;
-  const double fmag = f.norm();
-  sliding = fmag > mu_fn;
-  if (sliding) {
-    f *= (fmag > 0.0 ? mu_fn / fmag : 0.0);
-    if (kt > 0.0) xi = -f / kt;  // the spring alone carries the limit force (no dashpot while sliding)
+/// Keeps the history in the current tangent plane (unit normal n): its length stays, its direction is
+/// the projection's. A history that is all normal is dropped.
+inline void rotate_history(Vec3& shear, const Vec3& n) {
+  const double s2 = norm2(shear);
+  if (s2 > 0.0) {
+    const Vec3 sp = shear - dot(shear, n) * n;
+    const double sp2 = norm2(sp);
+    shear = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
   }
-  return f;
+}
+
+/// Tangential force on body i for one step (N). shear (m): history of i relative to j, in the tangent
+/// plane, updated in place (shear += vt dt; at the limit set to the spring length that carries the
+/// limit force, shear = -F/kt, so unloading is elastic from there); vt (m/s): relative tangential
+/// velocity of i's contact point; kt (N/m), ct (N s/m): stiffness and damping; limit (N): the Coulomb
+/// bound mu |load| >= 0. `sliding` (optional) is set when the limit was hit.
+inline Vec3 tangential_force(Vec3& shear, const Vec3& vt, double dt, double kt, double ct, double limit,
+                             bool* sliding = nullptr) {
+  shear += dt * vt;
+  Vec3 ft = -kt * shear - ct * vt;
+  const double ft2 = norm2(ft);
+  if (ft2 > limit * limit) {
+    // Coulomb: slide at the limit; the spring alone carries it.
+    ft *= limit / std::sqrt(ft2);
+    shear = kt > 0.0 ? (-1.0 / kt) * ft : Vec3{};
+    if (sliding) *sliding = true;
+  }
+  return ft;
 }
 
 }  // namespace tdk::dem::models
