@@ -196,7 +196,9 @@ void check_loaded(const std::string& name, const State& s, const Model& model) {
   check_offsets(name, "overflow", nl.ovf_row, nl.ovf_slot.size());
   for (const std::uint32_t q : nl.ovf_slot)
     if (q < n || q >= s.f.size()) corrupt(name, fmt::format("overflow slot {} out of range", q));
-  if (s.step < 0 || nl.builds < 0 || nl.build_step < 0 || nl.build_step > s.step)
+  constexpr long kMaxCount = 1L << 62;  // the most steps a study may have (spec.cpp)
+  if (s.step < 0 || s.step > kMaxCount || nl.builds < 0 || nl.builds > kMaxCount || nl.build_step < 0 ||
+      nl.build_step > s.step)
     corrupt(name, fmt::format("step {} (last build {})", s.step, nl.build_step));
   // Bonds name particles by id; the broken flag is a bool byte.
   long broken = 0;

@@ -522,8 +522,7 @@ void compute_forces(const Model& model, State& s, int threads) {
 
   // --- Triangle-mesh walls: fixed particle chunks, loads summed in chunk order (mesh_wall.cpp) ---
   if (!model.meshes.empty())
-    add_mesh_wall_forces(model.meshes, model.pairs, model.materials.size(), static_cast<double>(s.step) * model.dt,
-                         model.dt, s.x, s.v, s.w, s.r, s.m, s.type, s.id, s.f, s.t, s.mesh_walls, threads);
+    add_mesh_wall_forces(model, s, threads);
 
   // --- Bonds, point loads, local damping: after every other force (dem-bonds, bonded.cpp) ---
   add_bonded_forces(model, s, threads);

@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "tdk/dem/contact_models.hpp"
+#include "tdk/dem/model.hpp"
+#include "tdk/dem/state.hpp"
 
 namespace tdk::dem {
 
@@ -39,11 +41,17 @@ struct ChunkOut {
 };
 }  // namespace
 
-void add_mesh_wall_forces(const std::vector<MeshWall>& meshes, const std::vector<PairParams>& pairs, std::size_t nm,
-                          double t, double dt, const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                          const std::vector<Vec3>& w, const std::vector<double>& r, const std::vector<double>& m,
-                          const std::vector<std::uint16_t>& type, const std::vector<std::uint32_t>& id,
-                          std::vector<Vec3>& f, std::vector<Vec3>& tq, MeshWallState& st, int threads) {
+void add_mesh_wall_forces(const Model& model, State& s, int threads) {
+  const std::vector<MeshWall>& meshes = model.meshes;
+  const std::vector<PairParams>& pairs = model.pairs;
+  const std::size_t nm = model.materials.size();
+  const double dt = model.dt, t = static_cast<double>(s.step) * dt;
+  const std::vector<Vec3>&x = s.x, &v = s.v, &w = s.w;
+  const std::vector<double>&r = s.r, &m = s.m;
+  const std::vector<std::uint16_t>& type = s.type;
+  const std::vector<std::uint32_t>& id = s.id;
+  std::vector<Vec3>&f = s.f, &tq = s.t;
+  MeshWallState& st = s.mesh_walls;
   const std::size_t nmesh = meshes.size();
   st.force.assign(nmesh, Vec3{});
   st.torque.assign(nmesh, Vec3{});

@@ -60,17 +60,16 @@ struct MeshWallState {
 /// which the chunks' partial loads are added, so the loads are the same bits at any thread count).
 inline constexpr std::size_t kMeshChunk = 128;
 
-/// Adds the forces of every mesh wall at time t to f and tq and records each mesh's load.
+struct Model;
+struct State;
+
+/// Adds the forces of every mesh wall of `model` at the state's time (State::step dt) to the state's
+/// force and torque buffers and records each mesh's load in State::mesh_walls.
 /// Threads take whole chunks of kMeshChunk particles; a particle's force gets its meshes' contacts
 /// in mesh order, each chunk sums its own share of every mesh's load, and the chunk sums are added
 /// in chunk order: bit-identical results at any `threads` (>= 1). A contact is sought out to the
 /// pair's interaction_gap beyond the surface, so a JKR neck to a mesh holds down to its break
-/// overlap as it does to a plane. `pairs` is Model::pairs, `nm` the number of materials.
-/// x, v, w, r, m, type, id: the particle arrays of the State.
-void add_mesh_wall_forces(const std::vector<MeshWall>& meshes, const std::vector<PairParams>& pairs, std::size_t nm,
-                          double t, double dt, const std::vector<Vec3>& x, const std::vector<Vec3>& v,
-                          const std::vector<Vec3>& w, const std::vector<double>& r, const std::vector<double>& m,
-                          const std::vector<std::uint16_t>& type, const std::vector<std::uint32_t>& id,
-                          std::vector<Vec3>& f, std::vector<Vec3>& tq, MeshWallState& st, int threads = 1);
+/// overlap as it does to a plane.
+void add_mesh_wall_forces(const Model& model, State& s, int threads = 1);
 
 }  // namespace tdk::dem
