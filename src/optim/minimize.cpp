@@ -97,8 +97,12 @@ Result de_loop(const Eval& eval, const Box& box, const DeOptions& o, bool eps_on
   std::vector<std::vector<double>> trial(unp, std::vector<double>(n));
   std::vector<Fv> tfit(unp);
   int gen = 0;
-  bool converged = false;
+  bool converged = false, cancelled = false;
   for (; gen < o.generations; ++gen) {
+    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
+      cancelled = true;
+      break;
+    }
     const double eps = eps_at(gen);
     const std::size_t best = best_of(eps);
     // Converged: the population's objective has collapsed and (ε-DE) nobody violates anything.
@@ -154,9 +158,10 @@ Result de_loop(const Eval& eval, const Box& box, const DeOptions& o, bool eps_on
   res.f = fit[best].f;
   if (best_violation) *best_violation = fit[best].v;
   res.summary.iterations = gen;
-  res.summary.status = converged ? Status::kConverged : Status::kNotConverged;
-  res.summary.message = converged ? fmt::format("population collapsed after {} generations", gen)
-                                  : fmt::format("generation limit {} reached", o.generations);
+  res.summary.status = cancelled ? Status::kCancelled : converged ? Status::kConverged : Status::kNotConverged;
+  res.summary.message = cancelled   ? fmt::format("interrupted after {} generations", gen)
+                        : converged ? fmt::format("population collapsed after {} generations", gen)
+                                    : fmt::format("generation limit {} reached", o.generations);
   res.summary.wall_s = seconds_since(t0);
   return res;
 }
@@ -199,9 +204,13 @@ Result nelder_mead(const Objective& f, std::vector<double> x0, const Box& box, c
   for (std::size_t i = 0; i <= n; ++i) fs[i] = eval(s[i]);
   std::vector<std::size_t> idx(n + 1);
   std::vector<double> c(n), xr(n), xe(n), xc(n);
-  bool converged = false;
+  bool converged = false, cancelled = false;
   long it = 0;
   while (ev < o.max_evaluations) {
+    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) {
+      cancelled = true;
+      break;
+    }
     ++it;
     // Order the simplex; stop when both its values and its size have shrunk.
     std::iota(idx.begin(), idx.end(), 0);
@@ -260,8 +269,10 @@ Result nelder_mead(const Objective& f, std::vector<double> x0, const Box& box, c
   res.f = fs[ib];
   res.evaluations = ev;
   res.summary.iterations = it;
-  res.summary.status = converged ? Status::kConverged : Status::kNotConverged;
-  res.summary.message = converged ? "simplex converged" : fmt::format("evaluation limit {} reached", o.max_evaluations);
+  res.summary.status = cancelled ? Status::kCancelled : converged ? Status::kConverged : Status::kNotConverged;
+  res.summary.message = cancelled   ? std::string("interrupted")
+                        : converged ? std::string("simplex converged")
+                                    : fmt::format("evaluation limit {} reached", o.max_evaluations);
   res.summary.wall_s = seconds_since(t0);
   return res;
 }

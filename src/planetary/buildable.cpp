@@ -15,6 +15,10 @@ namespace tdk::planetary {
 
 namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+void add(std::vector<Problem>& p, std::string key, std::string message, std::string hint = {}) {
+  p.push_back(Problem{"", 0, 0, std::move(key), std::move(message), std::move(hint)});
+}
 constexpr double kPenalty = 100.0;  // objective metres per metre-equivalent of violation
 constexpr double kCapPenalty = 1e4;  // the designer's caps are hard: 0.01 mm over a cap costs 100 mm
 // The requirements' margins in the search, for the difference between the search grid (ratio
@@ -53,12 +57,7 @@ struct Evaluator {
     planting_ = o.planting;
     // The metric poses must exist: the defaults name q1…q10 of the seed's ten poses, so a study with
     // fewer poses has to say which of its poses play those roles (the capability does).
-    for (const auto& [key, pose] : {std::pair<const char*, int>{"picking_pose", planting_.picking_pose},
-                                    {"picking_end_pose", planting_.picking_end_pose},
-                                    {"planting_pose", planting_.planting_pose},
-                                    {"hole_pose_a", planting_.hole_pose_a},
-                                    {"hole_pose_b", planting_.hole_pose_b},
-                                    {"picking_start_pose", planting_.picking_start_pose}})
+    for (const auto& [key, pose] : metric_poses(planting_))
       if (pose < 0 || static_cast<std::size_t>(pose) >= q.size())
         throw InputError(Problem{"", 0, 0, std::string("planting.") + key,
                                  fmt::format("pose {} (zero-based {}) does not exist: there are {} poses", pose + 1, pose,
@@ -466,20 +465,47 @@ std::vector<double> inv_ratio_from_fourier(const std::vector<double>& ab, int sa
   return ip;
 }
 
-std::vector<std::string> validate(const BuildableOptions& o) {
-  std::vector<std::string> p;
-  if (o.harmonics < 1 || o.harmonics > 12) p.push_back(fmt::format("harmonics = {} is not in 1…12", o.harmonics));
-  if (o.samples < 36) p.push_back(fmt::format("samples = {} is below 36", o.samples));
+std::vector<Problem> validate(const BuildableOptions& o) {
+  using units::to_deg;
+  using units::to_mm;
+  std::vector<Problem> p;
+  if (o.harmonics < 1 || o.harmonics > 12)
+    add(p, "buildable.harmonics", fmt::format("harmonics = {} must be in [1, 12]", o.harmonics));
+  if (o.samples < 36) add(p, "buildable.samples", fmt::format("samples = {} must be at least 36", o.samples));
+  if (o.final_samples < 8)
+    add(p, "buildable.final_samples", fmt::format("final_samples = {} must be at least 8", o.final_samples));
   if (!(o.ratio_min > 0.0 && o.ratio_min < 1.0))
-    p.push_back(fmt::format("ratio_min = {} must lie in (0, 1): a closing gear needs mean(1/I) = 1, so I < 1 somewhere "
-                            "unless I ≡ 1", o.ratio_min));
+    add(p, "buildable.ratio_min",
+          fmt::format("ratio_min = {:g} must lie in (0, 1): a closing gear needs mean(1/I) = 1, so I < 1 somewhere "
+                      "unless I ≡ 1",
+                      o.ratio_min));
   if (!(o.ratio_max > 1.0))
-    p.push_back(fmt::format("ratio_max = {} must exceed 1: a closing gear needs I > 1 somewhere unless I ≡ 1", o.ratio_max));
-  if (!(o.max_slope > 0.0 && o.max_slope < 1.5)) p.push_back("max_slope must lie in (0°, 86°)");
-  if (!(o.L1_min > o.a12)) p.push_back(fmt::format("L1 lower bound {} m must exceed a12 = {} m", o.L1_min, o.a12));
-  if (!(o.L1_max > o.L1_min)) p.push_back("L1 bounds are empty");
-  if (!(o.L2_max > o.L2_min && o.L2_min > 0.0)) p.push_back("L2 bounds are empty");
-  if (!(o.max_gearbox_radius > o.L1_min)) p.push_back("max_gearbox_radius is below the smallest carrier length");
+    add(p, "buildable.ratio_max",
+          fmt::format("ratio_max = {:g} must exceed 1: a closing gear needs I > 1 somewhere unless I ≡ 1", o.ratio_max));
+  if (!(o.max_slope > 0.0 && o.max_slope < units::to_rad(86.0)))
+    add(p, "buildable.max_slope_deg", fmt::format("max_slope_deg = {:g} must lie in (0, 86)", to_deg(o.max_slope)));
+  if (!(o.a12 > 0.0)) add(p, "gears.a12_mm", fmt::format("a12_mm = {:g} must be positive", to_mm(o.a12)));
+  if (!(o.L1_min > o.a12))
+    add(p, "buildable.L1_min_mm", fmt::format("L1_min_mm = {:g} must exceed a12 = {:g} mm (the second stage needs room)",
+                                             to_mm(o.L1_min), to_mm(o.a12)));
+  if (!(o.L1_max > o.L1_min))
+    add(p, "buildable.L1_max_mm",
+          fmt::format("L1_max_mm = {:g} must exceed L1_min_mm = {:g}: the bounds are empty", to_mm(o.L1_max), to_mm(o.L1_min)));
+  if (!(o.L2_min > 0.0)) add(p, "buildable.L2_min_mm", fmt::format("L2_min_mm = {:g} must be positive", to_mm(o.L2_min)));
+  if (!(o.L2_max > o.L2_min))
+    add(p, "buildable.L2_max_mm",
+          fmt::format("L2_max_mm = {:g} must exceed L2_min_mm = {:g}: the bounds are empty", to_mm(o.L2_max), to_mm(o.L2_min)));
+  if (!(o.max_gearbox_radius > o.L1_min))
+    add(p, "buildable.max_gearbox_radius_mm",
+          fmt::format("max_gearbox_radius_mm = {:g} must exceed the smallest carrier length L1_min_mm = {:g}",
+                      to_mm(o.max_gearbox_radius), to_mm(o.L1_min)));
+  if (!(o.pivot_box > 0.0)) add(p, "buildable.pivot_box_mm", fmt::format("pivot_box_mm = {:g} must be positive", to_mm(o.pivot_box)));
+  if (o.starts < 1) add(p, "buildable.starts", fmt::format("starts = {} must be at least 1", o.starts));
+  if (o.generations < 1) add(p, "buildable.generations", fmt::format("generations = {} must be at least 1", o.generations));
+  if (o.population != 0 && o.population < 4)
+    add(p, "buildable.population",
+          fmt::format("population = {}: so few individuals cannot evolve (each trial mixes three others)", o.population),
+          "give at least 4, or 0 for 12 x the unknowns");
   return p;
 }
 
@@ -517,8 +543,7 @@ BuildableResult synthesize_buildable(const std::vector<Pose>& q, const Buildable
   std::vector<double> best;
   double fbest = 1e300;
   long evals = 0;
-  for (int s = 0; s < o.starts; ++s) {
-    if (run.cancelled()) throw Cancelled();
+  for (int s = 0; s < o.starts && !run.cancelled(); ++s) {
     run.report(static_cast<double>(s) / o.starts, fmt::format("buildable search, start {}/{}", s + 1, o.starts));
     optim::DeOptions de;
     de.population = o.population > 0 ? o.population : static_cast<int>(12 * nv);
@@ -526,6 +551,7 @@ BuildableResult synthesize_buildable(const std::vector<Pose>& q, const Buildable
     de.seed = o.seed + static_cast<std::uint64_t>(s);
     de.threads = std::max(o.threads, run.threads);
     de.tol = 1e-9;
+    de.cancel = run.cancel;
     // Enforced design requirements carve the feasible set into pockets; a fixed penalty leaves the
     // population in the first one it reaches (seed 002 with three of them enforced: 34 mm where the
     // nine together allow 17.4 mm). The ε-constrained DE compares by pose error while the violation
@@ -547,12 +573,20 @@ BuildableResult synthesize_buildable(const std::vector<Pose>& q, const Buildable
     optim::NelderMeadOptions nm;
     nm.max_evaluations = 4000;
     nm.initial_step = 0.01;
+    nm.cancel = run.cancel;
     const optim::Result p = optim::nelder_mead(f, r.x, box, nm);
     evals += p.evaluations;
     if (p.f < fbest) {
       fbest = p.f;
       best = p.x;
     }
+  }
+  if (run.cancelled()) {  // no design: the search was cut short
+    BuildableResult res;
+    res.evaluations = evals;
+    res.summary.status = Status::kCancelled;
+    res.summary.message = "interrupted";
+    return res;
   }
   // The least-squares polish moves the pose timing off the grid; with enforced requirements the
   // timing the metrics were checked at is kept instead (the grid design is reported).

@@ -169,6 +169,15 @@ double requirement_violation(const Metrics& m, const Requirements& r, double w, 
   return v;
 }
 
+std::array<std::pair<const char*, int>, 6> metric_poses(const PlantingSpec& s) {
+  return {{{"picking_pose", s.picking_pose},
+           {"picking_end_pose", s.picking_end_pose},
+           {"planting_pose", s.planting_pose},
+           {"hole_pose_a", s.hole_pose_a},
+           {"hole_pose_b", s.hole_pose_b},
+           {"picking_start_pose", s.picking_start_pose}}};
+}
+
 CheckList requirement_checks(const Metrics& m, const Requirements& r) {
   using units::to_deg;
   using units::to_mm;

@@ -112,7 +112,7 @@ ChainSummary summarize_chain(const std::vector<Pose>& q, const Vec2& A, const Ve
   return c;
 }
 
-PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesisOptions& o) {
+PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesisOptions& o, const RunOptions& run) {
   const auto t0 = std::chrono::steady_clock::now();
   PaperSynthesis out;
   const int g = std::max(3, o.grid);
@@ -120,13 +120,22 @@ PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesis
   const double step = 2.0 * o.bound / (g - 1);
   // 1. The projected objective F(B1) = min_A F(A, B1) on a grid over the box.
   std::vector<double> F(ug * ug);
-  for (std::size_t j = 0; j < ug; ++j)
+  const auto cancelled = [&] {
+    if (!run.cancelled()) return false;
+    out.summary.status = Status::kCancelled;
+    out.summary.message = "interrupted";
+    return true;
+  };
+  for (std::size_t j = 0; j < ug; ++j) {
+    if (cancelled()) return out;
+    run.report(0.9 * static_cast<double>(j) / static_cast<double>(ug), "paper method: eq. (5) grid");
     for (std::size_t i = 0; i < ug; ++i) {
       const Vec2 B1(-o.bound + step * static_cast<double>(i), -o.bound + step * static_cast<double>(j));
       Vec2 A = Vec2::Zero();
       double f;
       F[j * ug + i] = best_fixed_pivot(q, B1, A, f) ? f : std::numeric_limits<double>::infinity();
     }
+  }
   out.evaluations = static_cast<long>(ug * ug);
   // 2. Grid-local minima (no smaller 8-neighbour), best first.
   std::vector<std::size_t> minima;
@@ -155,6 +164,7 @@ PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesis
   Vec2 bA = Vec2::Zero(), bB = Vec2::Zero();
   long lm_ev = 0;
   for (std::size_t k : minima) {
+    if (cancelled()) return out;
     const Vec2 B1(-o.bound + step * static_cast<double>(k % ug), -o.bound + step * static_cast<double>(k / ug));
     Vec2 A = Vec2::Zero();
     double f;

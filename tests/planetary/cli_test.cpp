@@ -1,5 +1,6 @@
 // `tdk planetary` end to end: JSON keys, exit codes, bad input caught with nothing written.
 #include <array>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +13,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "sample_design.hpp"
 
 namespace fs = std::filesystem;
 
@@ -40,12 +43,8 @@ std::string write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
   return p.string();
 }
-const char* kPoses = R"(
-[poses]
-x_mm = [198.79, 186.00, 160.24, 140.31, 72.66, 54.77, 83.31, 47.72, 19.98, 181.62]
-y_mm = [50.80, 62.30, 71.19, -70.31, -177.16, -196.98, -178.14, -130.50, -46.52, 32.14]
-angle_deg = [2.39, 13.47, 25.14, -17.22, -56.66, -54.61, -51.43, -30.75, -17.56, -16.24]
-)";
+const char* const kPoses = tdk::planetary::test_designs::kTable2Poses;
+const char* const kGivenDesign = tdk::planetary::test_designs::kGivenDesign;
 }  // namespace
 
 TEST(PlanetaryCli, PaperMethodPrintsTheOptimumAndExitsThreeForItsDefects) {
@@ -118,18 +117,7 @@ TEST(PlanetaryCli, BadInputIsExitTwoAndWritesNothing) {
 TEST(PlanetaryCli, SimulateAGivenDesignWritesTheMetricsAndCadFiles) {
   const fs::path d = tmp("sim");
   fs::create_directories(d);
-  const std::string f = write(d / "design.toml", std::string(kPoses) + R"(
-[design]
-fixed_pivot_mm = [-124.6, -134.4]
-L1_mm = 92.0
-L2_mm = 271.7
-carrier_angle_deg = 60
-arm_angle_deg = 160
-clamp_offset_deg = -150
-fourier = [0.3, -0.2, 0.1, 0.05]
-[tolerance]
-runs = 20
-)");
+  const std::string f = write(d / "design.toml", std::string(kPoses) + kGivenDesign + "[tolerance]\nruns = 20\n");
   const fs::path out = d / "out";
   const CliRun r = run("planetary simulate " + f + " --json -q -o " + out.string());
   EXPECT_TRUE(r.rc == 0 || r.rc == 3) << r.out;
@@ -144,18 +132,7 @@ runs = 20
 }
 
 namespace {
-const char* kDesign = R"(
-[design]
-fixed_pivot_mm = [-124.6, -134.4]
-L1_mm = 92.0
-L2_mm = 271.7
-carrier_angle_deg = 60
-arm_angle_deg = 160
-clamp_offset_deg = -150
-fourier = [0.3, -0.2, 0.1, 0.05]
-[tolerance]
-runs = 5
-)";
+const std::string kDesign = std::string(kGivenDesign) + "[tolerance]\nruns = 5\n";
 }  // namespace
 
 TEST(PlanetaryCli, PaperSplitKs1IsANamedOptionAndItsGearsDoNotClose) {
@@ -262,4 +239,54 @@ TEST(PlanetaryCli, EnforcingASubsetOfRequirementsCostsNoMoreThanEnforcingAllNine
   if (sanitized) return;
   EXPECT_TRUE(j["buildable"].get<bool>());
   EXPECT_LE(j["objective"].get<double>(), 17.5);
+}
+
+TEST(PlanetaryCli, APoseIndexOutOfRangeIsExitTwoWithTheKeyAndWritesNothing) {
+  // Once a crash (exit 139): the range check recorded the problem and the value was used as an index.
+  const fs::path d = tmp("pose_index");
+  const std::string paper = std::string(TDK_SOURCE_DIR) + "/examples/seed002_paper.toml";
+  const CliRun r = run("planetary synth " + paper + " --set planting.hole_pose_a=1000000000 -q -o " + (d / "a").string());
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("planting.hole_pose_a"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(d / "a"));
+  fs::create_directories(d);
+  std::ifstream in(paper);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string f = write(d / "in_file.toml", text + "\n[planting]\nhole_pose_b = 1000000000\n");
+  const CliRun r2 = run("planetary synth " + f + " -q -o " + (d / "b").string());
+  EXPECT_EQ(r2.rc, 2) << r2.out;
+  EXPECT_NE(r2.out.find("planting.hole_pose_b"), std::string::npos) << r2.out;
+  EXPECT_FALSE(fs::exists(d / "b"));
+}
+
+TEST(PlanetaryCli, OneCtrlCStopsTheSearchWithExit130) {
+  // The full buildable search runs for a minute; one SIGINT must end it at the next DE generation.
+  const fs::path d = tmp("sigint");
+  const std::string study = std::string(TDK_SOURCE_DIR) + "/examples/seed002_buildable.toml";
+  const std::string out = (d / "out").string();
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(TDK_CLI_PATH, TDK_CLI_PATH, "planetary", "synth", study.c_str(), "-q", "-o", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::usleep(500000);  // past start-up, inside the search
+  ::kill(pid, SIGINT);
+  int status = 0;
+  // A generous bound for the sanitizer build (the release build stops within 0.1 s); without the
+  // poll the run would take its full minute.
+  pid_t done = 0;
+  for (int k = 0; k < 300 && done == 0; ++k) {
+    done = ::waitpid(pid, &status, WNOHANG);
+    if (done == 0) ::usleep(20000);
+  }
+  if (done == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+    FAIL() << "still running 6 s after SIGINT";
+  }
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
 }

@@ -23,4 +23,24 @@ inline TrainDesign sample_design(const std::vector<double>& fourier, int m, bool
   return d;
 }
 
+/// Seed 002, Table 2, as a study's [poses] section.
+inline constexpr const char* kTable2Poses = R"(
+[poses]
+x_mm = [198.79, 186.00, 160.24, 140.31, 72.66, 54.77, 83.31, 47.72, 19.98, 181.62]
+y_mm = [50.80, 62.30, 71.19, -70.31, -177.16, -196.98, -178.14, -130.50, -46.52, 32.14]
+angle_deg = [2.39, 13.47, 25.14, -17.22, -56.66, -54.61, -51.43, -30.75, -17.56, -16.24]
+)";
+
+/// A given design near the seed's size, as a study's [design] section (for `simulate`).
+inline constexpr const char* kGivenDesign = R"(
+[design]
+fixed_pivot_mm = [-124.6, -134.4]
+L1_mm = 92.0
+L2_mm = 271.7
+carrier_angle_deg = 60
+arm_angle_deg = 160
+clamp_offset_deg = -150
+fourier = [0.3, -0.2, 0.1, 0.05]
+)";
+
 }  // namespace tdk::planetary::test_designs

@@ -3,6 +3,7 @@
 // thread count), Nelder–Mead (local, derivative-free, for non-smooth objectives) and
 // Levenberg–Marquardt (local least squares with a finite-difference Jacobian). Each returns a
 // Result with a Summary. Objectives must be pure functions of x (they may be called concurrently).
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -47,6 +48,7 @@ struct DeOptions {
   std::uint64_t seed = 1;    ///< seed of the counter-based generator
   int threads = 1;           ///< evaluations per generation in parallel (results unchanged)
   std::vector<std::vector<double>> initial;  ///< optional individuals placed first in the population
+  const std::atomic<bool>* cancel = nullptr;  ///< polled every generation: set, the run ends with kCancelled
   // ε-constrained DE only (differential_evolution_eps): the ε level starts at the violation of the
   // θ-th best of the first population and shrinks as (1 − t/Tc)^cp to 0 at Tc = eps_generations × generations.
   double eps_theta = 0.2;       ///< θ as a fraction of the population
@@ -75,6 +77,7 @@ struct NelderMeadOptions {
   double initial_step = 0.05;  ///< simplex edge as a fraction of the box width per variable
   double tol_f = 1e-12;        ///< stop when the simplex's f spread ≤ tol_f·(1 + |f|)
   double tol_x = 1e-10;        ///< … or its size ≤ tol_x·(box width)
+  const std::atomic<bool>* cancel = nullptr;  ///< polled every iteration: set, the run ends with kCancelled
 };
 
 /// Nelder–Mead simplex (Nelder & Mead 1965, standard coefficients), points clamped to the box.

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tdk/core/error.hpp"
 #include "tdk/core/run.hpp"
 #include "tdk/planetary/metrics.hpp"
 #include "tdk/planetary/pose.hpp"
@@ -51,8 +52,9 @@ struct BuildableOptions {
   Requirements requirements;
 };
 
-/// Problems with the options, each naming its field; empty when valid.
-std::vector<std::string> validate(const BuildableOptions& o);
+/// Problems with the options, each naming its dotted study key (`buildable.ratio_min`, `gears.a12_mm`),
+/// the value in the key's unit and the bound it breaks; empty when valid.
+std::vector<Problem> validate(const BuildableOptions& o);
 
 struct PoseResidual {
   double alpha = 0.0;           ///< carrier angle where the pose is taken, rad
@@ -79,7 +81,8 @@ struct BuildableResult {
   Summary summary;
 };
 
-/// The search. Deterministic for a given seed at any thread count.
+/// The search. Deterministic for a given seed at any thread count. `run.cancel` is polled every DE
+/// generation and Nelder–Mead iteration: a cancelled search returns Status::kCancelled and no design.
 BuildableResult synthesize_buildable(const std::vector<Pose>& q, const BuildableOptions& o, const RunOptions& run = {});
 
 /// The design's ψ′ samples from Fourier coefficients, normalised to mean 1 (closure), M samples.

@@ -2,9 +2,11 @@
 // The planting metrics of seed 002, Table 4, computed from a simulated trajectory, with the
 // definitions written out in docs/planetary.md, the requirement table of §1.2.1, and a tolerance
 // Monte Carlo over backlash and centre-distance errors.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tdk/core/check.hpp"
@@ -30,6 +32,9 @@ struct PlantingSpec {
   double tray_angle = 0.9599310885968813;
   std::optional<Vec2> tray_edge;
 };
+
+/// The spec's metric poses with their study keys ("picking_pose", …, "picking_start_pose"), zero-based.
+std::array<std::pair<const char*, int>, 6> metric_poses(const PlantingSpec& s);
 
 struct Metrics {
   double picking_angle = 0.0;     ///< clamp angle at q1, rad

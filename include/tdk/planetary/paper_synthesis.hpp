@@ -53,8 +53,10 @@ struct PaperSynthesis {
 };
 
 /// Global minimum of eq. (5): grid over B1 with A projected out, then Levenberg–Marquardt on the
-/// four unknowns from the best grid-local minima. Deterministic. Precondition: ≥ 3 poses.
-PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesisOptions& o = {});
+/// four unknowns from the best grid-local minima. Deterministic. Precondition: ≥ 3 poses. `run.cancel`
+/// is polled at every grid row and every polish: a cancelled run returns Status::kCancelled.
+PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesisOptions& o = {},
+                                const RunOptions& run = {});
 
 /// Relative angles of a 2R solution (eq. (6), (8)) with the carrier unwrapped to exactly one turn.
 struct RelativeAngles {
