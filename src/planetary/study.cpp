@@ -137,11 +137,12 @@ void read_gears(io::Section g, StudySpec& s) {
       g.quantity("pressure_angle_deg", u::deg, s.gears.pressure_angle, io::Bounds::open(0.0, u::to_rad(45.0)));
 }
 
-// A 1-based pose number; its default is the struct's pose, or the last pose where fewer are given.
-// The range against the pose count is validate()'s (the count may come from a CSV).
+// A 1-based pose number in [1, n]; its default is the struct's pose, or the last pose where fewer are
+// given. Without poses (already a problem) the bound is the largest pose set; validate() checks the
+// index against the poses again for specs built in code.
 int read_pose_index(io::Section& s, const char* key, int def0, std::size_t n) {
-  const long long last = std::max<long long>(1, static_cast<long long>(n));
-  const long long v = s.integer(key, std::min<long long>(def0 + 1, last), 1, static_cast<long long>(kMaxPoses));
+  const long long last = n > 0 ? static_cast<long long>(n) : static_cast<long long>(kMaxPoses);
+  const long long v = s.integer(key, std::min<long long>(def0 + 1, last), 1, last);
   return static_cast<int>(v - 1);
 }
 

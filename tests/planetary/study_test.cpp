@@ -65,10 +65,14 @@ TEST(PlanetaryStudy, APoseIndexOutOfRangeIsAnInputErrorNeverAnIndex) {
   EXPECT_TRUE(has_key(from_flag, "planting.hole_pose_a", "out of range")) << from_flag.size();
   const auto in_file = problems_of(paper + "\n[planting]\nhole_pose_b = 1000000000\n");
   EXPECT_TRUE(has_key(in_file, "planting.hole_pose_b", "out of range"));
-  // Within the accepted range but beyond this study's 10 poses: named with its value and bound.
+  // Beyond this study's 10 poses: named with its value and bound.
   const auto beyond = problems_of(paper, {{"planting.picking_pose", "11"}});
-  EXPECT_TRUE(has_key(beyond, "planting.picking_pose", "picking_pose = 11 names no pose")) << beyond.size();
-  EXPECT_TRUE(has_key(beyond, "planting.picking_pose", "[1, 10]"));
+  EXPECT_TRUE(has_key(beyond, "planting.picking_pose", "value 11 out of range: must be in [1, 10]")) << beyond.size();
+  // A spec built in code is checked the same way by validate().
+  io::Study st = io::Study::parse(paper, "paper.toml");
+  StudySpec s = parse_study(st);
+  s.build.planting.hole_pose_b = 10;
+  EXPECT_TRUE(has_key(validate(s), "planting.hole_pose_b", "hole_pose_b = 11 names no pose: the study gives 10"));
   EXPECT_TRUE(has_key(problems_of(paper, {{"planting.picking_pose", "-3"}}), "planting.picking_pose", "out of range"));
 }
 
