@@ -32,7 +32,7 @@ struct BuildableOptions {
   double angle_weight = 1e-3 / 0.017453292519943295;  ///< m per rad in the error (1 mm per degree)
   double position_cap = std::numeric_limits<double>::infinity();  ///< max position error allowed, m
   double angle_cap = std::numeric_limits<double>::infinity();     ///< max angle error allowed, rad
-  double a12 = 0.040;           ///< first-stage centre distance, m
+  double a12 = kSeedA12;        ///< first-stage centre distance, m
   double a34 = 0.0;             ///< second-stage centre distance, m; ≤ 0: L1 − a12
   int direction = -1;           ///< carrier sense
   double L1_min = 0.05, L1_max = 0.13;   ///< carrier length bounds, m

@@ -113,7 +113,7 @@ struct ToleranceSpec {
   int runs = 200;
   double backlash = 0.0001;           ///< design circumferential backlash per mesh, m (0.1 mm)
   double center_distance_error = 0.00005;  ///< ± uniform error of each centre distance, m (0.05 mm)
-  double pressure_angle = 0.3490658503988659;  ///< of the tooth profile, rad (20°): Δj = 2 Δa tan α
+  double pressure_angle = kStandardPressureAngle;  ///< of the tooth profile, rad: Δj = 2 Δa tan α
   // The load the planet carries (arm, clamp and seedling as one rigid body), which decides the flank
   // in contact: mass, centre of mass on the line planet centre → clamp point at `arm_cg_fraction` of
   // L2, radius of gyration about that centre (≤ 0: L2/√12, a slender bar of length L2).

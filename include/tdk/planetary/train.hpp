@@ -14,6 +14,11 @@
 
 namespace tdk::planetary {
 
+/// The seed's first-stage centre distance, m (seed 002, §4.3: 40 mm).
+inline constexpr double kSeedA12 = 0.040;
+/// The standard involute pressure angle, rad (20°).
+inline constexpr double kStandardPressureAngle = 0.3490658503988659;
+
 /// A design: carrier geometry and the relative-rotation law ψ′(α) = 1/I(α).
 struct TrainDesign {
   Vec2 A{0.0, 0.0};          ///< fixed pivot (sun centre), m
@@ -23,7 +28,7 @@ struct TrainDesign {
   double theta20 = 0.0;      ///< arm direction (planet centre → clamp point) at α = 0, rad
   double clamp_offset = 0.0; ///< clamp angle − arm direction, rad
   int direction = -1;        ///< −1 carrier clockwise, +1 anticlockwise
-  double a12 = 0.04;         ///< first-stage centre distance, m (seed: 40 mm)
+  double a12 = kSeedA12;     ///< first-stage centre distance, m
   double a34 = 0.0;          ///< second-stage centre distance, m; ≤ 0: L1 − a12 (shafts collinear)
   std::vector<double> inv_ratio;  ///< ψ′ = 1/I at α_j = 2πj/M, M ≥ 8, all > 0, mean exactly 1
   std::vector<double> pose_alpha;  ///< α at which each key pose is reached (for metrics), rad
