@@ -244,7 +244,7 @@ FlankLoad flank_load(const TrainDesign& d, const Trajectory& t, const ToleranceS
 }
 
 ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base, const PlantingSpec& s,
-                                const ToleranceSpec& ts) {
+                                const ToleranceSpec& ts, const RunOptions& run) {
   ToleranceResult r;
   r.runs = ts.runs;
   auto mean_of = [](const std::vector<double>& v) {
@@ -260,6 +260,10 @@ ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const
   std::vector<double> lag(n);
   std::vector<double> depth, hole, push, pick, upright, low;
   for (int k = 0; k < ts.runs; ++k) {
+    if (run.cancelled()) {
+      r.cancelled = true;
+      return r;
+    }
     // Two draws per run from the counter-based stream (slots 0 and 1 of four): the centre distances.
     const auto uk = static_cast<std::uint64_t>(k) * 4;
     auto u = [&](std::uint64_t i) { return 2.0 * optim::counter_uniform(ts.seed, 77, uk + i) - 1.0; };

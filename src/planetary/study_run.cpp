@@ -39,7 +39,7 @@ std::array<const gears::PitchCurve*, 4> pitch_curves(const TrainGears& g) {
 }
 
 DesignRun simulate_design(const StudySpec& s, const TrainDesign& d, const std::vector<double>& fourier,
-                          double search_penalty) {
+                          double search_penalty, const RunOptions& run) {
   DesignRun r;
   // Gears (eq. (10)–(14)) and the motion through them; the paper's k_s = 1 only as the named split.
   const bool ks1 = s.gears.split == Split::kLegacyKs1;
@@ -53,7 +53,7 @@ DesignRun simulate_design(const StudySpec& s, const TrainDesign& d, const std::v
   const auto curves = pitch_curves(r.gears);
   for (std::size_t k = 0; k < curves.size(); ++k)
     r.cutting[k] = gears::cutting_check(*curves[k], s.gears.module, s.gears.pressure_angle);
-  r.tolerance = tolerance_study(r.design, r.gears, r.trajectory, s.build.planting, s.tolerance);
+  r.tolerance = tolerance_study(r.design, r.gears, r.trajectory, s.build.planting, s.tolerance, run);
   double lowest = std::numeric_limits<double>::infinity();
   for (const auto& p : s.poses) lowest = std::min(lowest, p.y);
   r.verdict = check_design({r.metrics, r.gears, r.evaluation, s.build, lowest, search_penalty, ks1});
@@ -86,7 +86,11 @@ SynthesisRun synthesize(const StudySpec& spec, const RunOptions& run) {
     r.summary.message = "interrupted";
     return r;
   }
-  r.design = simulate_design(s, r.search.design, r.search.fourier, r.search.penalty);
+  r.design = simulate_design(s, r.search.design, r.search.fourier, r.search.penalty, run);
+  if (r.design.tolerance.cancelled) {
+    r.summary.status = Status::kCancelled;
+    r.summary.message = "interrupted";
+  }
   return r;
 }
 

@@ -178,6 +178,11 @@ TEST(PlanetaryLibrary, ACancelledRunStopsWithStatusCancelled) {
   EXPECT_EQ(synthesize(parse_study(sb), run).summary.status, Status::kCancelled);
   io::Study sp = io::Study::parse(file_text("seed002_paper.toml"), "paper.toml");
   EXPECT_EQ(run_paper(parse_study(sp), run).summary.status, Status::kCancelled);
+  // The tolerance Monte Carlo of a given design (up to 100000 runs) stops too.
+  io::Study sg = io::Study::parse(std::string(kPoses) + kGivenDesign, "given.toml");
+  const StudySpec given = parse_study(sg);
+  EXPECT_EQ(synthesize(given, run).summary.status, Status::kCancelled);
+  EXPECT_TRUE(simulate_design(given, given.given->design, given.given->fourier, 0.0, run).tolerance.cancelled);
 }
 
 TEST(PlanetaryPaperAudit, ReasonsAreWrittenFromTheNumbers) {

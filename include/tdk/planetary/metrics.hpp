@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tdk/core/check.hpp"
+#include "tdk/core/run.hpp"
 #include "tdk/planetary/train.hpp"
 
 namespace tdk::planetary {
@@ -146,6 +147,7 @@ struct ToleranceResult {
   int runs = 0;
   FlankLoad load;            ///< of the nominal design
   double nominal_gap = 0.0;  ///< planet angle between the two flanks at the design backlash, rad
+  bool cancelled = false;    ///< run.cancel was set: the spreads are not computed
 };
 
 /// Monte Carlo over manufacturing errors with flank-switching backlash: each run draws the error of
@@ -153,7 +155,8 @@ struct ToleranceResult {
 /// planet sits δ = j12/(2 r̄2) + j34/(2 r̄4) behind its ideal angle where the drive flank is loaded and
 /// δ ahead where the coast flank is, switching where the arm's torque changes sign (flank_load);
 /// the errors also lengthen the carrier. The path is retraced and the planting metrics measured.
+/// `run.cancel` is polled every run (a cancelled study returns with `cancelled` set).
 ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base, const PlantingSpec& s,
-                                const ToleranceSpec& ts);
+                                const ToleranceSpec& ts, const RunOptions& run = {});
 
 }  // namespace tdk::planetary

@@ -44,8 +44,9 @@ struct DesignRun {
   DesignVerdict verdict;
 };
 /// `search_penalty`: the gear-train penalty the search left (0 for a given design's own evaluation).
+/// `run.cancel` is polled in the tolerance Monte Carlo (tolerance.cancelled).
 DesignRun simulate_design(const StudySpec& s, const TrainDesign& d, const std::vector<double>& fourier,
-                          double search_penalty);
+                          double search_penalty, const RunOptions& run = {});
 
 /// The buildable synthesis, or the study's given design, simulated; with `price` the same search
 /// without the enforced requirements beside it.
