@@ -41,13 +41,15 @@ std::array<const gears::PitchCurve*, 4> pitch_curves(const TrainGears& g) {
 DesignRun simulate_design(const StudySpec& s, const TrainDesign& d, const std::vector<double>& fourier,
                           double search_penalty, const RunOptions& run) {
   DesignRun r;
-  // Gears (eq. (10)–(14)) and the motion through them; the paper's k_s = 1 only as the named split.
-  const bool ks1 = s.gears.split == Split::kLegacyKs1;
-  r.gears = build_gears(d, ks1 ? 1.0 : 0.0);
-  r.trajectory = trajectory_from_gears(d, r.gears, s.build.planting.omega);
   r.evaluation = evaluate_design(s.poses, d, fourier, s.build);
   r.design = d;
   r.design.pose_alpha = r.evaluation.design.pose_alpha;
+  // A design given by its geometry and Fourier coefficients alone gets its ratio samples from them.
+  if (r.design.inv_ratio.size() < 8) r.design.inv_ratio = r.evaluation.design.inv_ratio;
+  // Gears (eq. (10)–(14)) and the motion through them; the paper's k_s = 1 only as the named split.
+  const bool ks1 = s.gears.split == Split::kLegacyKs1;
+  r.gears = build_gears(r.design, ks1 ? 1.0 : 0.0);
+  r.trajectory = trajectory_from_gears(r.design, r.gears, s.build.planting.omega);
   r.fourier = fourier;
   r.metrics = compute_metrics(r.design, r.gears, r.trajectory, s.build.planting);
   const auto curves = pitch_curves(r.gears);

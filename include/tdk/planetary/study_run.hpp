@@ -43,7 +43,8 @@ struct DesignRun {
   ToleranceResult tolerance;
   DesignVerdict verdict;
 };
-/// `search_penalty`: the gear-train penalty the search left (0 for a given design's own evaluation).
+/// `d` as a search returns it, or geometry only (then its ratio samples come from `fourier` at
+/// build.final_samples). `search_penalty`: the gear-train penalty the search left (0 for a given design).
 /// `run.cancel` is polled in the tolerance Monte Carlo (tolerance.cancelled).
 DesignRun simulate_design(const StudySpec& s, const TrainDesign& d, const std::vector<double>& fourier,
                           double search_penalty, const RunOptions& run = {});
