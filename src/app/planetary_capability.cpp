@@ -2,8 +2,6 @@
 //   synth --method paper      the paper's 2R multi-pose synthesis (eq. (1)–(9)), its defects, the audit
 //   synth [--method buildable] a buildable gear train from the key poses, simulated and checked
 //   simulate                  a given design ([design] section) through its gears, metrics, tolerances
-#include <chrono>
-
 #include "capabilities.hpp"
 #include "planetary_outputs.hpp"
 #include "tdk/planetary/study.hpp"
@@ -15,55 +13,47 @@ using namespace planetary_detail;
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // A run that stopped early: interrupted (exit 130) or failed (exit 1); nothing is written.
 void stop_unless_done(const Summary& s) {
   if (s.status == Status::kCancelled) throw Cancelled();
   if (s.status == Status::kFailed) throw RuntimeError(s.message);
 }
 
-// Parse (the library checks every key and the whole spec), run, then print and write. `synth` runs
-// the study's method and refuses a [design]; `simulate` simulates the [design] (or synthesises one).
-VerbResult run_study(const Invocation& inv, bool synth) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
+// Parse (the library checks every key and the whole spec, and finishes the study), run, then
+// print and write. `synth` runs the study's method and refuses a [design]; `simulate` simulates
+// the [design] (or synthesises one).
+VerbResult planetary_body(VerbContext& ctx, bool synth) {
   StudyInputs in;
-  if (auto f = inv.option("poses")) in.poses_csv = *f;
+  if (auto f = ctx.inv.option("poses")) in.poses_csv = *f;
   in.design_allowed = !synth;
-  const StudySpec spec = parse_study(st, in);
-  VerbResult r;
+  const StudySpec spec = parse_study(ctx.study, in);
   if (synth && spec.method == Method::kPaper) {
-    const PaperRun p = run_paper(spec, inv.run);
+    const PaperRun p = run_paper(spec, ctx.run());
     stop_unless_done(p.summary);
-    r = paper_result(spec, p, inv);
-  } else {
-    const SynthesisRun s = synthesize(spec, inv.run);
-    stop_unless_done(s.summary);
-    r = synthesis_result(spec, s, inv);
+    return paper_result(spec, p, ctx.out);
   }
-  write_standard_files(inv, synth ? "planetary synth" : "planetary simulate", st, r, seconds_since(t0));
-  return r;
+  const SynthesisRun s = synthesize(spec, ctx.run());
+  stop_unless_done(s.summary);
+  return synthesis_result(spec, s, ctx.out);
 }
 
-VerbResult run_synth(const Invocation& inv) { return run_study(inv, true); }
-VerbResult run_simulate(const Invocation& inv) { return run_study(inv, false); }
-
-FlagSpec flag(std::string name, std::string help, std::string key = {}, bool study_key = true) {
-  FlagSpec f;
-  f.name = std::move(name);
-  f.help = std::move(help);
-  f.key = std::move(key);
-  f.study_key = study_key;
-  return f;
-}
-
-FlagSpec switch_flag(std::string name, std::string help, std::string key) {
-  FlagSpec f = flag(std::move(name), std::move(help), std::move(key));
-  f.is_switch = true;
-  return f;
+std::vector<Flag> common_flags() {
+  return {
+      option_flag("poses", "key poses as CSV with columns x_mm,y_mm,angle_deg (instead of the study's [poses])", "CSV"),
+      key_flag("buildable.harmonics", "harmonics K of the ratio's log-Fourier series"),
+      key_flag("buildable.ratio_min", "lower bound of the total ratio I"),
+      key_flag("buildable.ratio_max", "upper bound of the total ratio I"),
+      key_flag("buildable.position_cap_mm", "largest position error allowed (trade against angle)"),
+      key_flag("buildable.angle_cap_deg", "largest clamp-angle error allowed (trade against position)"),
+      key_flag("buildable.angle_weight_mm_per_deg", "weight of angle error in the minimax objective"),
+      key_flag("buildable.starts", "independent DE starts of the buildable search"),
+      key_flag("buildable.generations", "DE generations per start"),
+      switch_flag("requirements.enforce",
+                  "make every requirement of the planting-mechanism paper (§1.2.1) a constraint of the buildable "
+                  "search"),
+      key_flag("gears.split",
+               "ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the "
+               "paper's k_s = 1, does not close)")};
 }
 
 }  // namespace
@@ -72,39 +62,21 @@ Capability make_planetary_capability() {
   Capability c;
   c.name = "planetary";
   c.help =
-      "Noncircular-gear planetary planting mechanism of the planting-mechanism paper (Chen et al. 2026): key poses -> "
-      "2R synthesis, buildable gear train, "
-      "simulation, Table 4 metrics";
+      "Noncircular-gear planetary planting mechanism of the planting-mechanism paper (Chen et al. 2026): key "
+      "poses -> 2R synthesis, buildable gear train, simulation, Table 4 metrics";
   c.report_title = "The planting-mechanism paper (Chen et al. 2026): the noncircular-gear planetary planting mechanism";
-  std::vector<FlagSpec> common = {
-      flag("poses", "key poses as CSV with columns x_mm,y_mm,angle_deg (instead of the study's [poses])", "", false),
-      flag("harmonics", "harmonics K of the ratio's log-Fourier series", "buildable.harmonics"),
-      flag("ratio_min", "lower bound of the total ratio I", "buildable.ratio_min"),
-      flag("ratio_max", "upper bound of the total ratio I", "buildable.ratio_max"),
-      flag("position_cap_mm", "largest position error allowed (trade against angle)", "buildable.position_cap_mm"),
-      flag("angle_cap_deg", "largest clamp-angle error allowed (trade against position)", "buildable.angle_cap_deg"),
-      flag("angle_weight_mm_per_deg", "weight of angle error in the minimax objective",
-           "buildable.angle_weight_mm_per_deg"),
-      flag("starts", "independent DE starts of the buildable search", "buildable.starts"),
-      flag("generations", "DE generations per start", "buildable.generations"),
-      switch_flag(
-          "enforce",
-          "make every requirement of the planting-mechanism paper (§1.2.1) a constraint of the buildable search",
-          "requirements.enforce"),
-      flag("split",
-           "ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the paper's k_s = 1, "
-           "does not close)",
-           "gears.split")};
-  std::vector<FlagSpec> synth = common;
-  synth.insert(synth.begin(), flag("method", "paper | buildable (default)", "synthesis.method"));
-  c.verbs.push_back(Verb{"synth",
-                         "Synthesise the mechanism from key poses: --method paper (eq. (1)-(9), defects, audit) or "
-                         "buildable (default: a closed, smooth, checked gear train)",
-                         synth, run_synth});
-  c.verbs.push_back(Verb{"simulate",
-                         "Simulate a design ([design] section, e.g. the design.toml synth writes) through its gears: "
-                         "trajectories, Table 4 metrics, requirements, tolerance Monte Carlo, CSV/DXF/XYZ",
-                         common, run_simulate});
+  std::vector<Flag> synth = common_flags();
+  synth.insert(synth.begin(), key_flag("synthesis.method", "paper | buildable (default)"));
+  c.verbs.push_back({.name = "synth",
+                     .help = "Synthesise the mechanism from key poses: --method paper (eq. (1)-(9), defects, audit) "
+                             "or buildable (default: a closed, smooth, checked gear train)",
+                     .flags = synth,
+                     .body = [](VerbContext& x) { return planetary_body(x, true); }});
+  c.verbs.push_back({.name = "simulate",
+                     .help = "Simulate a design ([design] section, e.g. the design.toml synth writes) through its "
+                             "gears: trajectories, Table 4 metrics, requirements, tolerance Monte Carlo, CSV/DXF/XYZ",
+                     .flags = common_flags(),
+                     .body = [](VerbContext& x) { return planetary_body(x, false); }});
   // --quick: one DE start of 60 generations instead of 3 of 600 (the same search, about 1/30 of it).
   const io::Overrides quick = {{"buildable.starts", "1"}, {"buildable.generations", "60"}};
   c.demo = {{"synth", "seed002_paper.toml", "seed002_paper"},

@@ -9,7 +9,6 @@
 
 #include "tdk/core/units.hpp"
 #include "tdk/io/dxf.hpp"
-#include "tdk/io/output.hpp"
 #include "tdk/planetary/figures.hpp"
 #include "tdk/planetary/summary.hpp"
 
@@ -56,29 +55,26 @@ Table defect_table(const std::vector<Defect>& defects) {
   return dt;
 }
 
-void paper_files(const StudySpec& s, const PaperRun& r, const Invocation& inv, const std::array<plot::Figure, 3>& figs,
-                 VerbResult& out) {
+void paper_files(const StudySpec& s, const PaperRun& r, const std::array<plot::Figure, 3>& figs, Output& dir) {
   const auto& q = s.poses;
   const RelativeAngles& ra = r.angles;
-  io::OutputDir dir(inv.out_dir, {.bom = inv.bom});
   Table pt({"pose", "x_mm", "y_mm", "angle_deg", "carrier_angle_deg", "arm_angle_deg", "alpha_deg", "psi_deg",
             "node_ratio"});
   for (std::size_t i = 0; i < q.size(); ++i)
     pt.add_row({pose_name(i), to_mm(q[i].x), to_mm(q[i].y), to_deg(q[i].phi), to_deg(ra.theta1[i]),
                 to_deg(ra.theta2[i]), to_deg(ra.alpha[i]), to_deg(ra.psi[i]), ra.node_ratio[i]});
-  dir.write_csv("relative_angles.csv", pt);
+  dir.csv("relative_angles.csv", pt);
   std::vector<double> sa, sp;
   for (std::size_t k = 0; k < r.spline.alpha.size(); ++k) {
     sa.push_back(to_deg(r.spline.alpha[k]));
     sp.push_back(to_deg(r.spline.psi[k]));
   }
-  dir.write_csv("spline_ratio.csv", Table::from_columns({"alpha_deg", "psi_deg", "I"}, {sa, sp, r.spline.ratio}));
-  dir.write_csv("defects.csv", defect_table(r.defects));
-  if (!r.audit.rows.empty()) dir.write_csv("audit.csv", r.audit.to_table());
-  dir.write_svg("chain.svg", figs[0].svg(), inv.png);
-  dir.write_svg("relative_angles.svg", figs[1].svg(), inv.png);
-  dir.write_svg("spline_ratio.svg", figs[2].svg(), inv.png);
-  out.files = dir.files();
+  dir.csv("spline_ratio.csv", Table::from_columns({"alpha_deg", "psi_deg", "I"}, {sa, sp, r.spline.ratio}));
+  dir.csv("defects.csv", defect_table(r.defects));
+  if (!r.audit.rows.empty()) dir.csv("audit.csv", r.audit.to_table());
+  dir.svg("chain.svg", figs[0].svg());
+  dir.svg("relative_angles.svg", figs[1].svg());
+  dir.svg("spline_ratio.svg", figs[2].svg());
 }
 
 // ---------------------------------------------------------------- a design
@@ -268,18 +264,17 @@ report::Section synthesis_section(const StudySpec& s, const SynthesisRun& r, con
 }
 
 // Trajectory, ratio and pitch-curve tables (CSV, XYZ, DXF R12: each gear in its own body frame, laid side by side).
-void curve_files(const DesignRun& d, double forward_speed, io::OutputDir& out) {
+void curve_files(const DesignRun& d, double forward_speed, Output& out) {
   const Trajectory& t = d.trajectory;
   const TrainGears& g = d.gears;
   const std::vector<double> adeg = scaled(t.alpha, kDeg), ts = scaled(t.alpha, 1.0 / t.omega);
-  out.write_csv("trajectory.csv",
-                Table::from_columns(
-                    {"alpha_deg", "t_s", "x_mm", "y_mm", "x_dynamic_mm", "angle_deg", "psi_deg", "vx_m_per_s",
-                     "vy_m_per_s", "ax_m_per_s2", "ay_m_per_s2", "arm_omega_rad_per_s", "arm_alpha_rad_per_s2"},
-                    {adeg, ts, scaled(t.x, 1e3), scaled(t.y, 1e3), scaled(dynamic_x(t, forward_speed), 1e3),
-                     scaled(t.phi, kDeg), scaled(t.psi, kDeg), t.vx, t.vy, t.ax, t.ay, t.arm_omega, t.arm_alpha}));
-  out.write_csv("ratio.csv",
-                Table::from_columns({"alpha_deg", "I", "i12", "i34"}, {adeg, g.I, g.i12, stage2_ratio(g)}));
+  out.csv("trajectory.csv",
+          Table::from_columns(
+              {"alpha_deg", "t_s", "x_mm", "y_mm", "x_dynamic_mm", "angle_deg", "psi_deg", "vx_m_per_s", "vy_m_per_s",
+               "ax_m_per_s2", "ay_m_per_s2", "arm_omega_rad_per_s", "arm_alpha_rad_per_s2"},
+              {adeg, ts, scaled(t.x, 1e3), scaled(t.y, 1e3), scaled(dynamic_x(t, forward_speed), 1e3),
+               scaled(t.phi, kDeg), scaled(t.psi, kDeg), t.vx, t.vy, t.ax, t.ay, t.arm_omega, t.arm_alpha}));
+  out.csv("ratio.csv", Table::from_columns({"alpha_deg", "I", "i12", "i34"}, {adeg, g.I, g.i12, stage2_ratio(g)}));
   io::DxfWriter dxf;
   const char* layer[4] = {"SUN1", "GEAR2", "GEAR3", "PLANET4"};
   const char* stem[4] = {"pitch_sun1", "pitch_gear2", "pitch_gear3", "pitch_planet4"};
@@ -291,37 +286,33 @@ void curve_files(const DesignRun& d, double forward_speed, io::OutputDir& out) {
     for (double& v : xs) v += 0.1 * k;
     dxf.layer(layer[k], k + 1).polyline(layer[k], xs, y, true);
     dxf.circle(layer[k], 0.1 * k, 0.0, 0.001);
-    out.write_text(std::string(stem[k]) + ".xyz", io::xyz_text(x, y, {}, true));
-    out.write_csv(std::string(stem[k]) + ".csv",
-                  Table::from_columns({"theta_deg", "r_mm", "x_mm", "y_mm", "slope_deg"},
-                                      {scaled(curves[k]->theta, kDeg), scaled(curves[k]->r, 1e3), scaled(x, 1e3),
-                                       scaled(y, 1e3), scaled(curves[k]->slope_angle(), kDeg)}));
+    out.text(std::string(stem[k]) + ".xyz", io::xyz_text(x, y, {}, true));
+    out.csv(std::string(stem[k]) + ".csv",
+            Table::from_columns({"theta_deg", "r_mm", "x_mm", "y_mm", "slope_deg"},
+                                {scaled(curves[k]->theta, kDeg), scaled(curves[k]->r, 1e3), scaled(x, 1e3),
+                                 scaled(y, 1e3), scaled(curves[k]->slope_angle(), kDeg)}));
   }
-  out.write_text("pitch_curves.dxf", dxf.str());
+  out.text("pitch_curves.dxf", dxf.str());
 }
 
-void synthesis_files(const StudySpec& s, const SynthesisRun& r, const DesignFigures& f, const Invocation& inv,
-                     VerbResult& out) {
+void synthesis_files(const StudySpec& s, const SynthesisRun& r, const DesignFigures& f, Output& dir) {
   const DesignRun& d = r.design;
-  io::OutputDir dir(inv.out_dir, {.bom = inv.bom});
   curve_files(d, s.build.planting.forward_speed, dir);
-  dir.write_csv("requirements.csv", d.verdict.check_list().to_table());
+  dir.csv("requirements.csv", d.verdict.check_list().to_table());
   const std::pair<const char*, const plot::Figure*> svgs[] = {
       {"trajectory.svg", &f.trajectory},     {"dynamic_trajectory.svg", &f.dynamic}, {"ratio.svg", &f.ratio},
       {"pitch_stage1.svg", &f.pitch1},       {"pitch_stage2.svg", &f.pitch2},        {"velocity.svg", &f.velocity},
       {"acceleration.svg", &f.acceleration}, {"arm_rotation.svg", &f.arm},           {"flank_load.svg", &f.flank}};
-  for (const auto& [name, fig] : svgs) dir.write_svg(name, fig->svg(), inv.png);
+  for (const auto& [name, fig] : svgs) dir.svg(name, fig->svg());
   const std::vector<double> flank(d.tolerance.load.flank.begin(), d.tolerance.load.flank.end());
-  dir.write_csv("flank_load.csv",
-                Table::from_columns({"alpha_deg", "arm_torque_N_m", "flank"},
-                                    {scaled(d.trajectory.alpha, kDeg), d.tolerance.load.torque, flank}));
-  dir.write_csv("residuals.csv", residual_table(r.search, false));
-  dir.write_text("design.toml", design_toml(s, r.search.design, r.search.fourier));
-  out.files = dir.files();
+  dir.csv("flank_load.csv", Table::from_columns({"alpha_deg", "arm_torque_N_m", "flank"},
+                                                {scaled(d.trajectory.alpha, kDeg), d.tolerance.load.torque, flank}));
+  dir.csv("residuals.csv", residual_table(r.search, false));
+  dir.text("design.toml", design_toml(s, r.search.design, r.search.fourier));
 }
 }  // namespace
 
-VerbResult paper_result(const StudySpec& s, const PaperRun& r, const Invocation& inv) {
+VerbResult paper_result(const StudySpec& s, const PaperRun& r, Output& files) {
   VerbResult out;
   out.json = to_json(s, r);
   out.text = paper_text(r);
@@ -341,20 +332,20 @@ VerbResult paper_result(const StudySpec& s, const PaperRun& r, const Invocation&
   out.section.figure(figs[0].svg(), "The 2R idealisation at the eq. (5) optimum and its reach annulus");
   out.section.figure(figs[1].svg(), "Relative angles: ψ falls between q3→q5 and q6→q7 (negative ratio)");
   out.section.figure(figs[2].svg(), "The spline's ratio: negative parts cannot be made by gears");
-  if (inv.write_files) paper_files(s, r, inv, figs, out);
-  out.exit_code = r.defects.empty() ? 0 : 3;
+  paper_files(s, r, figs, files);
+  out.outcome = r.defects.empty() ? Outcome::kOk : Outcome::kFailsRequirements;
   return out;
 }
 
-VerbResult synthesis_result(const StudySpec& s, const SynthesisRun& r, const Invocation& inv) {
+VerbResult synthesis_result(const StudySpec& s, const SynthesisRun& r, Output& files) {
   VerbResult out;
   out.json = to_json(s, r);
   out.text = search_text(s, r) + design_text(s, r.design);
   const DesignFigures f = design_figures(s, r.design);
   out.section = synthesis_section(s, r, f, out.text);
   out.text += verdict_text(r);
-  if (inv.write_files) synthesis_files(s, r, f, inv, out);
-  out.exit_code = r.verdict().pass() ? 0 : 3;
+  synthesis_files(s, r, f, files);
+  out.outcome = r.verdict().pass() ? Outcome::kOk : Outcome::kFailsRequirements;
   return out;
 }
 

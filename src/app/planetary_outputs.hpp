@@ -6,10 +6,11 @@
 
 namespace tdk::app::planetary_detail {
 
-/// The paper method: summary JSON, text, report section and files (exit 3: never buildable).
-VerbResult paper_result(const planetary::StudySpec& s, const planetary::PaperRun& r, const Invocation& inv);
+/// The paper method: summary JSON, text, report section and files (fails its requirements when it
+/// has defects, as Table 2 does).
+VerbResult paper_result(const planetary::StudySpec& s, const planetary::PaperRun& r, Output& out);
 
-/// A synthesis or a given design: the same, exit 0 when buildable and every requirement holds, else 3.
-VerbResult synthesis_result(const planetary::StudySpec& s, const planetary::SynthesisRun& r, const Invocation& inv);
+/// A synthesis or a given design: the same; ok only when buildable and every requirement holds.
+VerbResult synthesis_result(const planetary::StudySpec& s, const planetary::SynthesisRun& r, Output& out);
 
 }  // namespace tdk::app::planetary_detail

@@ -1,7 +1,6 @@
 // `tdk planetary` end to end: JSON keys, exit codes, bad input caught with nothing written.
 #include <array>
 #include <csignal>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
 #include "sample_design.hpp"
 
 namespace fs = std::filesystem;
@@ -21,17 +21,11 @@ namespace fs = std::filesystem;
 namespace {
 struct CliRun {
   int rc = -1;
-  std::string out;
+  std::string out;  // stdout, then stderr
 };
 CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string cmd = std::string(TDK_CLI_PATH) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  const tdk::test::CliRun r = tdk::test::run_tdk(args);
+  return {r.rc, r.out + r.err};
 }
 fs::path tmp(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("tdk_planetary_cli_" + std::to_string(::getpid())) / name;
