@@ -169,6 +169,15 @@ double requirement_violation(const Metrics& m, const Requirements& r, double w, 
   return v;
 }
 
+std::array<std::pair<const char*, int>, 6> metric_poses(const PlantingSpec& s) {
+  return {{{"picking_pose", s.picking_pose},
+           {"picking_end_pose", s.picking_end_pose},
+           {"planting_pose", s.planting_pose},
+           {"hole_pose_a", s.hole_pose_a},
+           {"hole_pose_b", s.hole_pose_b},
+           {"picking_start_pose", s.picking_start_pose}}};
+}
+
 CheckList requirement_checks(const Metrics& m, const Requirements& r) {
   using units::to_deg;
   using units::to_mm;
@@ -235,7 +244,7 @@ FlankLoad flank_load(const TrainDesign& d, const Trajectory& t, const ToleranceS
 }
 
 ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base, const PlantingSpec& s,
-                                const ToleranceSpec& ts) {
+                                const ToleranceSpec& ts, const RunOptions& run) {
   ToleranceResult r;
   r.runs = ts.runs;
   auto mean_of = [](const std::vector<double>& v) {
@@ -251,6 +260,10 @@ ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const
   std::vector<double> lag(n);
   std::vector<double> depth, hole, push, pick, upright, low;
   for (int k = 0; k < ts.runs; ++k) {
+    if (run.cancelled()) {
+      r.cancelled = true;
+      return r;
+    }
     // Two draws per run from the counter-based stream (slots 0 and 1 of four): the centre distances.
     const auto uk = static_cast<std::uint64_t>(k) * 4;
     auto u = [&](std::uint64_t i) { return 2.0 * optim::counter_uniform(ts.seed, 77, uk + i) - 1.0; };
