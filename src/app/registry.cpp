@@ -16,6 +16,7 @@ const std::vector<Capability>& registry() {
       make_cam_capability(),
       make_tray_capability(),
       make_needle_capability(),
+      make_thin_capability(),
       make_doe_capability(),
       make_dem_capability(),
       make_planetary_capability(),
