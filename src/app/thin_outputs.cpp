@@ -297,7 +297,12 @@ std::string animation_svg(const thin::JobSpec& s, const thin::JobResult& r, doub
   }
   for (int j = 0; j < n; ++j) {
     const auto J = static_cast<std::size_t>(j);
-    o += "<circle fill=\"#0072b2\" fill-opacity=\"0.55\" stroke=\"#003355\" stroke-width=\"1.2\">";
+    // The first frame as the static attributes (what a viewer without animation shows).
+    auto first = [](const std::string& v) { return v.substr(0, v.find(';')); };
+    o += fmt::format(
+        "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#0072b2\" fill-opacity=\"0.55\" stroke=\"#003355\" "
+        "stroke-width=\"1.2\">",
+        first(cx[J]), first(cy[J]), first(radius));
     for (auto [attr, vals] : {std::pair{"cx", &cx[J]}, std::pair{"cy", &cy[J]}, std::pair{"r", &radius}})
       o += fmt::format("<animate attributeName=\"{}\" values=\"{}\" keyTimes=\"{}\" dur=\"{:.3f}s\" fill=\"freeze\"/>",
                        attr, *vals, key_times, dur);
