@@ -125,16 +125,28 @@ Audit paper_audit(const Job& j) {
     a.add(audit_compare("thin.plants_per_min", "machine throughput", "plants/min", *p.plants_per_min,
                         r.timing.plants_per_min, 0.5,
                         "tdk's figure rests on inputs the paper does not give: " + assumed));
-    const double v = thin::xy_speed_for(j.study.spec, r, *p.plants_per_min);
+    const auto& g = j.study.spec.machine.gantry;
+    const double k = thin::xy_scale_for(j.study.spec, r, *p.plants_per_min);
     AuditRow row;
-    row.id = "thin.xy_speed_for_paper_throughput";
-    row.quantity = fmt::format("gantry XY speed at which tdk gives {:.0f} plants/min", *p.plants_per_min);
-    row.unit = "mm/s";
-    row.computed = std::isnan(v) ? NAN : to_mm(v);
+    row.id = "thin.xy_scale_for_paper_throughput";
+    row.quantity =
+        fmt::format("XY gantry speed-up (speed and acceleration × k) for {:.0f} plants/min", *p.plants_per_min);
+    row.computed = k;
     row.verdict = Verdict::kDerived;
-    row.reason = std::isnan(v) ? "not reachable by the XY speed alone: the other limits are slower"
-                               : "the other inputs as in the study";
+    row.reason = std::isnan(k) ? "not reachable by any XY gantry: the Z moves, the cylinders and the spacing changes "
+                                 "alone take longer"
+                 : g.x.recorded() ? "the recorded XY times divided by k"
+                                  : fmt::format("X at {:.0f} mm/s and {:.0f} mm/s², the other inputs as in the study",
+                                                to_mm(k * g.x.limits.speed), to_mm(k * g.x.limits.acceleration));
     a.add(row);
+    AuditRow top;
+    top.id = "thin.plants_per_min_instant_xy";
+    top.quantity = "throughput with XY moves 1000 × faster (the other limits alone)";
+    top.unit = "plants/min";
+    top.computed = thin::plants_per_min_at_xy_scale(j.study.spec, r, 1e3);
+    top.verdict = Verdict::kDerived;
+    top.reason = "the ceiling the Z axis, the cylinders and the spacing drive set";
+    a.add(top);
     const double mean_trip = r.timing.total / std::max<std::size_t>(1, r.plan.trips.size());
     a.add(audit_compare("thin.time_per_trip", fmt::format("time per trip of {} plants", j.study.spec.machine.fingers),
                         "s", 60.0 * j.study.spec.machine.fingers / *p.plants_per_min, mean_trip, 0.05,

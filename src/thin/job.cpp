@@ -303,20 +303,19 @@ JobResult run(const JobSpec& s, const RunOptions& opt) {
   return r;
 }
 
-double xy_speed_for(const JobSpec& s, const JobResult& r, double ppm) {
-  if (s.machine.gantry.x.recorded() || s.machine.gantry.y.recorded() || !(ppm > 0.0)) return NAN;
-  const double want = 60.0 * r.plan.plants / ppm;
-  auto total = [&](double v) {
-    JobSpec q = s;
-    q.machine.gantry.x.limits.speed = v;
-    q.machine.gantry.y.limits.speed = v;
-    return time_job(q, r.plan, r.route.order).total;
-  };
-  double lo = 1e-3, hi = 100.0;
-  if (total(hi) > want || total(lo) < want) return NAN;
+double plants_per_min_at_xy_scale(const JobSpec& s, const JobResult& r, double k) {
+  JobSpec q = s;
+  q.machine = scaled(scaled(s.machine, Limit::kXySpeed, k), Limit::kXyAcceleration, k);
+  return time_job(q, r.plan, r.route.order).plants_per_min;
+}
+
+double xy_scale_for(const JobSpec& s, const JobResult& r, double ppm) {
+  if (!(ppm > 0.0)) return NAN;
+  double lo = 1e-3, hi = 1e3;
+  if (plants_per_min_at_xy_scale(s, r, hi) < ppm || plants_per_min_at_xy_scale(s, r, lo) > ppm) return NAN;
   for (int i = 0; i < 200 && hi / lo > 1.0 + 1e-12; ++i) {
     const double mid = std::sqrt(lo * hi);
-    (total(mid) > want ? lo : hi) = mid;
+    (plants_per_min_at_xy_scale(s, r, mid) < ppm ? lo : hi) = mid;
   }
   return std::sqrt(lo * hi);
 }

@@ -114,6 +114,20 @@ TEST(SeedJobs, TimePerTrayIsTheSumOfClosedFormCycles) {
   }
 }
 
+TEST(SeedJobs, GantrySpeedUpForAThroughputHitsIt) {
+  const JobSpec s = seed_job("seed001_128", "seed001_72");
+  const JobResult r = run(s);
+  // The ceiling with a near-instant XY gantry: Z, cylinders and the two spacing changes per trip.
+  const double ceiling = plants_per_min_at_xy_scale(s, r, 1e3);
+  EXPECT_GT(ceiling, r.timing.plants_per_min);
+  const double want = 0.5 * (ceiling + r.timing.plants_per_min);
+  const double k = xy_scale_for(s, r, want);
+  ASSERT_TRUE(std::isfinite(k));
+  EXPECT_GT(k, 1.0);
+  EXPECT_NEAR(plants_per_min_at_xy_scale(s, r, k), want, 1e-6 * want);  // bisection to 1e-12 in k
+  EXPECT_TRUE(std::isnan(xy_scale_for(s, r, 1.01 * ceiling * 1.01)));
+}
+
 TEST(SeedJobs, StudyFilesProducePlansThroughTheRegistry) {
   for (auto [file, plants] : {std::pair{"seed001_thin_128_72.toml", 72}, std::pair{"seed001_thin_72_50.toml", 50}}) {
     const app::VerbResult v = app::run_verb("thin", "cycle", study(file));

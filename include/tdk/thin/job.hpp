@@ -86,9 +86,12 @@ struct JobResult {
 /// Plans, orders, times. Precondition: validate(s) is empty (else InputError naming the keys).
 JobResult run(const JobSpec& s, const RunOptions& o = {});
 
-/// The XY speed (both axes) that gives `plants_per_min` for the same plan and order, by bisection
-/// on [1e-3, 100] m/s; NaN when it cannot be reached (the other limits alone are slower).
-double xy_speed_for(const JobSpec& s, const JobResult& r, double plants_per_min);
+/// The factor k on the XY speed and acceleration together (a gantry k times as fast) that gives
+/// `plants_per_min` for the same plan and order, by bisection on [1e-3, 1e3]; NaN when even
+/// k = 1e3 is too slow (the Z moves, the cylinders and the spacing drive alone take longer).
+double xy_scale_for(const JobSpec& s, const JobResult& r, double plants_per_min);
+/// Plants per minute with the XY moves scaled by `k` (speed and acceleration), same plan and order.
+double plants_per_min_at_xy_scale(const JobSpec& s, const JobResult& r, double k);
 
 }  // namespace tdk::thin
 
