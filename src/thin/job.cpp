@@ -277,7 +277,7 @@ JobResult run(const JobSpec& s, const RunOptions& opt) {
     up.machine = scaled(m, l, h);
     dn.machine = scaled(m, l, 1.0 / h);
     const double tu = time_job(up, r.plan, r.route.order).total, td = time_job(dn, r.plan, r.route.order).total;
-    r.elasticities.push_back({l, -(std::log(tu) - std::log(td)) / (2.0 * std::log(h))});
+    r.elasticities.push_back({l, 0.0 - (std::log(tu) - std::log(td)) / (2.0 * std::log(h))});  // 0 − x: no −0
   }
   double best = -1.0, best_group = -1.0;
   for (const char* g : {"gantry", "spacing drive", "cylinders"}) {
