@@ -22,9 +22,14 @@ Point xy_at(const Gantry& g, Point a, Point b, double t) {
 }
 
 // Height on a vertical move of height h over [t0, t0 + T]: down (descend) or up.
-double z_at(const Axis& z, double h, double t0, double T, double t, bool down) {
-  const double f = T > 0.0 ? z.progress(h, (t - t0) / T) : 1.0;
-  return down ? h * (1.0 - f) : h * f;
+// Height above the pick/place height during a dip that starts at t0: down over `down` from the
+// travel height `h` to `depth` below, `hold` there (the cylinders), up over `up`.
+double dip(const Axis& z, double h, double depth, double t0, double down, double hold, double up, double t) {
+  const double H = h + depth;
+  auto f = [&](double a, double T) { return T > 0.0 ? z.progress(H, (t - a) / T) : 1.0; };
+  if (t < t0 + down) return H * (1.0 - f(t0, down)) - depth;
+  if (t < t0 + down + hold) return -depth;
+  return H * f(t0 + down + hold, up) - depth;
 }
 
 double lerp_time(double a, double b, double t0, double T, double t) {
@@ -50,7 +55,6 @@ ToolFrame tool_at(const JobSpec& s, const JobResult& r, double t) {
     if (t < start + tt.duration || (k + 1 == order.size() && !g.return_home)) {
       const double u = t - start;
       f.trip = static_cast<int>(k);
-      const double hp = g.travel_height + g.pick_depth, hq = g.travel_height + g.place_depth;
       // Steps 1–4 at the source.
       const double d1 = std::max(tt.move_to_source, tt.spacing_to_source);
       const double rise_end = d1 + tt.descend_pick + tt.extend + tt.rise_pick;
@@ -65,21 +69,13 @@ ToolFrame tool_at(const JobSpec& s, const JobResult& r, double t) {
         f.z = g.travel_height;
       } else if (u < rise_end) {
         f.xy = trip.pick.tool;
-        const double a = d1 + tt.descend_pick, b = a + tt.extend;
-        f.z = u < a   ? z_at(g.z, hp, d1, tt.descend_pick, u, true)
-              : u < b ? 0.0
-                      : z_at(g.z, hp, b, tt.rise_pick, u, false);
-        f.z -= g.pick_depth;
+        f.z = dip(g.z, g.travel_height, g.pick_depth, d1, tt.descend_pick, tt.extend, tt.rise_pick, u);
       } else if (u < d5) {
         f.xy = xy_at(g, trip.pick.tool, trip.place.tool, u - rise_end);
         f.z = g.travel_height;
       } else {
         f.xy = trip.place.tool;
-        const double a = d5 + tt.descend_place, b = a + tt.retract;
-        f.z = u < a   ? z_at(g.z, hq, d5, tt.descend_place, u, true)
-              : u < b ? 0.0
-                      : z_at(g.z, hq, b, tt.rise_place, u, false);
-        f.z -= g.place_depth;
+        f.z = dip(g.z, g.travel_height, g.place_depth, d5, tt.descend_place, tt.retract, tt.rise_place, u);
       }
       return f;
     }

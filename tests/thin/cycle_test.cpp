@@ -5,18 +5,14 @@
 #include <cmath>
 #include <limits>
 
+#include "closed_forms.hpp"
 #include "tdk/thin/cycle.hpp"
 
 using namespace tdk::thin;
 
 namespace {
 
-// A trapezoidal move, written out: cruise when d ≥ v²/a.
-double trapezoid(double d, double v, double a) {
-  d = std::abs(d);
-  if (d == 0.0) return 0.0;
-  return d >= v * v / a ? d / v + v / a : 2.0 * std::sqrt(d / a);
-}
+using thin_test::trapezoid;
 
 Machine test_machine(double drive_speed) {
   Machine m;

@@ -13,6 +13,7 @@
 #include <limits>
 #include <tuple>
 
+#include "closed_forms.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/cam/cylindrical_cam.hpp"
 #include "tdk/core/error.hpp"
@@ -23,11 +24,7 @@ using namespace tdk::thin;
 
 namespace {
 
-double trapezoid(double d, double v, double a) {
-  d = std::abs(d);
-  if (d == 0.0) return 0.0;
-  return d >= v * v / a ? d / v + v / a : 2.0 * std::sqrt(d / a);
-}
+using thin_test::trapezoid;
 
 // The paper's job on the study files' assumed machine, built directly on the library.
 JobSpec seed_job(const std::string& src, const std::string& tgt) {
