@@ -21,10 +21,6 @@ using nlohmann::json;
 using thin_app::ThinStudy;
 using units::to_mm;
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 struct Curve {
   std::string name, label;
   std::vector<std::string> keys;
@@ -83,11 +79,11 @@ struct Job {
   SweepSpec sweep;
 };
 
-Job load_and_run(const Invocation& inv, io::Study& st, bool sweep_required = false) {
+Job load_and_run(const RunOptions& run, io::Study& st, bool sweep_required = false) {
   Job j{thin_app::parse_thin(st), {}, {}};
   j.sweep = parse_sweep(st.root(), sweep_required);
   st.finish();
-  j.result = thin::run(j.study.spec, inv.run);
+  j.result = thin::run(j.study.spec, run);
   return j;
 }
 
@@ -220,10 +216,8 @@ std::string brief(const Job& j) {
       r.timing.wait_for_spacing, r.route.cost, 100.0 * r.route.gap(), r.route.nn_cost);
 }
 
-VerbResult thin_verb(const Invocation& inv, bool full) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
-  Job j = load_and_run(inv, st);
+VerbResult thin_verb(VerbContext& ctx, bool full) {
+  Job j = load_and_run(ctx.run(), ctx.study);
   const auto& r = j.result;
   const auto& s = j.study.spec;
   VerbResult out;
@@ -267,22 +261,19 @@ VerbResult thin_verb(const Invocation& inv, bool full) {
   out.section.table(
       head, fmt::format("The first {} of {} trips in route order (all in plan.csv)", head.size(), plan.size()), 4);
 
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("plan.csv", plan);
-    o.write_svg("path.svg", path.svg(), inv.png);
-    if (full) {
-      o.write_svg("gantt.svg", gantt, inv.png);
-      o.write_csv("cycle_activities.csv", activities);
-      o.write_csv("elasticities.csv", elast);
-      o.write_csv("inputs.csv", inputs);
-      if (!audit.rows.empty()) o.write_csv("audit.csv", audit.to_table());
-      const double speedup = std::max(1.0, r.timing.total / 60.0);
-      o.write_text("animation.svg", thin_app::animation_svg(s, r, speedup));
-    }
-    out.files = o.files();
+  auto& o = ctx.out;
+  o.csv("plan.csv", plan);
+  o.svg("path.svg", path.svg());
+  if (full) {
+    o.svg("gantt.svg", gantt);
+    o.csv("cycle_activities.csv", activities);
+    o.csv("elasticities.csv", elast);
+    o.csv("inputs.csv", inputs);
+    if (!audit.rows.empty()) o.csv("audit.csv", audit.to_table());
+    // The whole job in at most a minute of animation (SMIL: text, not an image to rasterise).
+    if (ctx.inv.write_files)
+      o.text("animation.svg", thin_app::animation_svg(s, r, std::max(1.0, r.timing.total / 60.0)));
   }
-  write_standard_files(inv, full ? "thin cycle" : "thin plan", st, out, seconds_since(t0));
   return out;
 }
 
@@ -294,13 +285,12 @@ thin::JobResult sweep_run(const Invocation& inv, const std::vector<std::pair<std
   for (const auto& [keys, v] : set)
     for (const auto& k : keys) sub.overrides.emplace_back(k, fmt::format("{:.17g}", v));
   io::Study rs = load_study(sub);
-  return load_and_run(sub, rs).result;
+  return load_and_run(sub.run, rs).result;
 }
 
-VerbResult thin_sweep(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
-  Job base = load_and_run(inv, st, true);
+VerbResult thin_sweep(VerbContext& ctx) {
+  const Invocation& inv = ctx.inv;
+  Job base = load_and_run(inv.run, ctx.study, true);
   const SweepSpec& w = base.sweep;
 
   VerbResult out;
@@ -422,31 +412,26 @@ VerbResult thin_sweep(const Invocation& inv) {
     out.json["design"] = {{"name", d.name}, {"runs", doe_data.to_json()}};
   }
 
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("sweep_curves.csv", curves);
-    for (const auto& [name, svg] : figures) o.write_svg(name, svg, inv.png);
-    if (!doe_data.empty()) {
-      o.write_csv("sweep_doe.csv", doe_data);
-      o.write_text("sweep_doe.toml", doe_toml);
-      if (!coef.empty()) o.write_csv("model_plants_per_min.csv", coef);
-    }
-    out.files = o.files();
+  auto& o = ctx.out;
+  o.csv("sweep_curves.csv", curves);
+  for (const auto& [name, svg] : figures) o.svg(name, svg);
+  if (!doe_data.empty()) {
+    o.csv("sweep_doe.csv", doe_data);
+    o.text("sweep_doe.toml", doe_toml);
+    if (!coef.empty()) o.csv("model_plants_per_min.csv", coef);
   }
-  write_standard_files(inv, "thin sweep", st, out, seconds_since(t0));
   return out;
 }
 
-std::vector<FlagSpec> thin_flags() {
+std::vector<Flag> thin_flags() {
   return {
-      {"fingers", "Fingers on the end-effector (at most the cam's followers)", "end_effector.fingers"},
-      {"speed_r_per_min", "Cam motor speed (r/min)", "cam_drive.speed_r_per_min"},
-      {"follower_speed_mm_per_s", "Cam motor speed given as the follower's peak speed (mm/s)",
-       "cam_drive.follower_speed_mm_per_s"},
-      {"profile", "Gantry moves: trapezoid (default) or s_curve", "gantry.profile"},
-      {"travel_height_mm", "Height of the XY moves above the pick height (mm)", "gantry.travel_height_mm"},
-      {"extend_speed_mm_per_s", "Pen cylinder extend speed (mm/s)", "cylinder.extend_speed_mm_per_s"},
-      {"plants", "Plants to move (0: as many as the trays allow)", "job.plants"},
+      key_flag("end_effector.fingers", "Fingers on the end-effector (at most the cam's followers)"),
+      key_flag("cam_drive.speed_r_per_min", "Cam motor speed (r/min)"),
+      key_flag("cam_drive.follower_speed_mm_per_s", "Cam motor speed given as the follower's peak speed (mm/s)"),
+      key_flag("gantry.profile", "Gantry moves: trapezoid (default) or s_curve"),
+      key_flag("gantry.travel_height_mm", "Height of the XY moves above the pick height (mm)"),
+      key_flag("cylinder.extend_speed_mm_per_s", "Pen cylinder extend speed (mm/s)"),
+      key_flag("job.plants", "Plants to move (0: as many as the trays allow)"),
   };
 }
 
@@ -460,14 +445,19 @@ Capability make_thin_capability() {
       "throughput, binding limit, sensitivities";
   c.report_title = "Thinning job: tray to tray with the cam end-effector (Cui et al. 2022)";
   c.verbs = {
-      {"plan", "Groups, trips and their order (nearest neighbour, 2-opt, Or-opt; gap to the assignment bound)",
-       thin_flags(), [](const Invocation& i) { return thin_verb(i, false); }},
-      {"cycle",
-       "The plan timed: Gantt chart of one cycle, critical path, time per tray, plants/min, binding limit, "
-       "animation, the paper's 22 plants/min beside tdk's",
-       thin_flags(), [](const Invocation& i) { return thin_verb(i, true); }},
-      {"sweep", "Throughput against study keys ([[sweep.curve]]) and over a designed experiment ([[sweep.factor]])",
-       thin_flags(), thin_sweep},
+      {.name = "plan",
+       .help = "Groups, trips and their order (nearest neighbour, 2-opt, Or-opt; gap to the assignment bound)",
+       .flags = thin_flags(),
+       .body = [](VerbContext& x) { return thin_verb(x, false); }},
+      {.name = "cycle",
+       .help = "The plan timed: Gantt chart of one cycle, critical path, time per tray, plants/min, binding limit, "
+               "animation, the paper's 22 plants/min beside tdk's",
+       .flags = thin_flags(),
+       .body = [](VerbContext& x) { return thin_verb(x, true); }},
+      {.name = "sweep",
+       .help = "Throughput against study keys ([[sweep.curve]]) and over a designed experiment ([[sweep.factor]])",
+       .flags = thin_flags(),
+       .body = thin_sweep},
   };
   c.demo = {{"cycle", "seed001_thin_128_72.toml", "seed001_thin_128_72"},
             {"cycle", "seed001_thin_72_50.toml", "seed001_thin_72_50"},

@@ -8,7 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "seed001_parse.hpp"
+#include "tdk/cam/study.hpp"
+#include "tdk/tray/study.hpp"
 #include "tdk/core/units.hpp"
 
 namespace tdk::app::thin_app {
@@ -124,12 +125,12 @@ ThinStudy parse_thin(io::Study& st) {
   thin::JobSpec& j = r.spec;
   io::Section root = st.root();
   r.title = root.string("title", "thinning job");
-  const auto user = seed001::parse_user_trays(root);
+  const auto user = tray::parse_user_trays(root);
 
   // The trays and their rules.
   io::Section src = root.section("source"), tgt = root.section("target");
-  const tray::Tray* ts = seed001::resolve_tray(src, "tray", src.string("tray", "seed001_128"), user);
-  const tray::Tray* tt = seed001::resolve_tray(tgt, "tray", tgt.string("tray", "seed001_72"), user);
+  const tray::Tray* ts = tray::resolve_tray(src, "tray", src.string("tray", "seed001_128"), user);
+  const tray::Tray* tt = tray::resolve_tray(tgt, "tray", tgt.string("tray", "seed001_72"), user);
   if (ts) j.source.tray = *ts;
   if (tt) j.target.tray = *tt;
   j.source.x = src.quantity("x_mm", u::mm, 0.0);
@@ -150,7 +151,7 @@ ThinStudy parse_thin(io::Study& st) {
   j.machine.spacing_start = ee.choice("spacing_start", {"after_rise", "with_rise"}, "after_rise") == "with_rise"
                                 ? thin::SpacingStart::kWithRise
                                 : thin::SpacingStart::kAfterRise;
-  r.cam = seed001::parse_cam(root.section("cam"));
+  r.cam = cam::parse_geometry(root.section("cam"));
   io::Section cd = root.section("cam_drive");
   kinematics::MoveLimits motor;
   if (cd.has("speed_r_per_min") && cd.has("follower_speed_mm_per_s"))

@@ -3,17 +3,16 @@
 // registry, and the four bad inputs of the issue (each names its key).
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <limits>
 #include <tuple>
 
 #include "closed_forms.hpp"
+#include "common/cli.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/cam/cylindrical_cam.hpp"
 #include "tdk/core/error.hpp"
@@ -155,12 +154,10 @@ TEST(BadInput, EachNamesItsKey) {
 }
 
 TEST(BadInput, CliExitsTwoAndWritesNothing) {
-  const std::string out =
-      (std::filesystem::temp_directory_path() / ("tdk_thin_bad_" + std::to_string(::getpid()))).string();
-  const std::string cmd = std::string("'") + TDK_CLI_PATH + "' thin cycle '" +
-                          (app::examples_dir() / "seed001_thin_128_72.toml").string() + "' --fingers 3 -o '" + out +
-                          "' >/dev/null 2>&1";
-  const int st = std::system(cmd.c_str());
-  EXPECT_EQ(WEXITSTATUS(st), 2);
+  const auto out = std::filesystem::temp_directory_path() / ("tdk_thin_bad_" + std::to_string(::getpid()));
+  const auto r = tdk::test::run_tdk("thin cycle '" + (app::examples_dir() / "seed001_thin_128_72.toml").string() +
+                                    "' --fingers 3 -o '" + out.string() + "'");
+  EXPECT_EQ(r.rc, 2) << r.err;
+  EXPECT_NE(r.err.find("end_effector.fingers"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
 }
