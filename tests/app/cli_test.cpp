@@ -333,7 +333,9 @@ TEST(Cli, AStudyNamedLikeAShellCommandRunsNothingWithPng) {
   const CliRun r = run_tdk({"tray", "steps", name, "--png", "-q"}, dir);
   EXPECT_FALSE(fs::exists(dir / "X")) << "a file name was run as a shell command";
   // rsvg-convert may be missing (exit 1); when it is there, the PNG is written under the odd name.
-  if (r.rc == 0) EXPECT_TRUE(fs::exists(dir / "out" / "s'$(touch X)'" / "tray-steps" / "steps.png"));
+  if (r.rc == 0) {
+    EXPECT_TRUE(fs::exists(dir / "out" / "s'$(touch X)'" / "tray-steps" / "steps.png"));
+  }
   fs::remove_all(dir);
 }
 
