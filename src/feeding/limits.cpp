@@ -16,6 +16,15 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSqrt2 = 1.4142135623730951;
 double mm(double m) { return units::to_mm(m); }
 double deg(double r) { return units::to_deg(r); }
+
+// How a design value stands against two readings of one bound: [lo1, hi1] (the equations) and
+// [lo2, hi2] (the paper's figure).
+std::string verdict_both(double v, double lo1, double hi1, double lo2, double hi2) {
+  const bool a = v >= lo1 && v <= hi1, b = v >= lo2 && v <= hi2;
+  if (a && b) return "passes both";
+  if (!a && !b) return "fails both";
+  return a ? "passes the computed bound but not the paper's" : "passes the paper's bound but not the computed one";
+}
 }  // namespace
 
 // ---- Mechanics ---------------------------------------------------------------------------------
@@ -41,6 +50,30 @@ double tip_acceleration_at_zero_height(double m, double edge, double mu_tray, do
   (void)edge;
   const double G = m * g;
   return (G - mu_tray * mu_tray * G * (std::sin(tilt) + (1.0 - mu_tray) * std::cos(tilt))) / m;
+}
+
+PushBalance push_balance(double m, double mu_tray, double a, double tilt, double g) {
+  // seed 003, eq. (1) per block, supports as supports: N = G cos α, S = max(0, G(sin α − μ1 cos α)).
+  const double G = m * g;
+  PushBalance f;
+  f.support = G * std::cos(tilt);
+  const double side = std::max(0.0, G * (std::sin(tilt) - mu_tray * std::cos(tilt)));
+  f.resistance = m * a + mu_tray * f.support + mu_tray * side;
+  return f;
+}
+
+double push_height(double edge, double d, double partition_height) {
+  if (d >= edge) return kNaN;  // the partition passes over the block
+  return 0.5 * (d + std::min(edge, d + partition_height));
+}
+
+bool push_tips(const PushBalance& f, double edge, double h) {
+  return f.resistance * h > f.support * edge / 2.0;  // seed 003, eq. (1): M(F_T) > M(F_G)
+}
+
+double push_tip_height(double m, double edge, double mu_tray, double a, double tilt, double g) {
+  const PushBalance f = push_balance(m, mu_tray, a, tilt, g);
+  return edge * f.support / f.resistance - edge;  // R·(L + d)/2 = N·L/2 solved for d
 }
 
 double blocks_per_row_yield_max(double m, double mu_tray, double yield, double tilt, double g) {
@@ -191,6 +224,8 @@ LimitsResult evaluate_limits(const FeedSpec& spec) {
   derived("pick-up cycle T", "s", T, "60/rate");
   derived("largest d before tipping (eq. 1)", "mm", mm(tip_height_max(m, L, b.mu_tray, d.lateral_acceleration, d.tilt, g)),
           "eq. (1)");
+  derived("largest d before tipping, floor support G cos α (the simulation's push balance)", "mm",
+          mm(push_tip_height(m, L, b.mu_tray, d.lateral_acceleration, d.tilt, g)), "eq. (1), supports as supports");
   derived("lateral acceleration that tips a row at d = 0", "m/s²",
           tip_acceleration_at_zero_height(m, L, b.mu_tray, d.tilt, g), "eq. (1)");
   derived("queue force on the first block, n' blocks", "N", queue_force(d.conveyor_blocks - 1, m, b.mu_belt, d.tilt, g),
@@ -199,9 +234,12 @@ LimitsResult evaluate_limits(const FeedSpec& spec) {
   // The audit: the paper's printed figures against its equations (seed 003, section 2).
   Audit& A = r.audit;
   A.add(audit_compare("lateral.blocks_per_row_max", "n ≤ L_M/L", "", 8.5, n_len, 0.005,
-                      "the yield-force condition gives n ≤ " + fmt::format("{:.0f}", n_yield) + " and does not bind"));
-  A.add(audit_compare("lateral.tilt_max_deg", "largest tilt arctan μ2", "deg", 37.5, deg(tilt_max(b.mu_belt)), 0.005,
-                      "arctan 0.754 = 37.02°: rounding or a typo; α = 30° passes either way"));
+                      fmt::format("the yield-force condition gives n ≤ {:.0f} and {}", n_yield,
+                                  n_yield < n_len ? "binds first" : "does not bind")));
+  const double tilt_deg_max = deg(tilt_max(b.mu_belt));
+  A.add(audit_compare("lateral.tilt_max_deg", "largest tilt arctan μ2", "deg", 37.5, tilt_deg_max, 0.005,
+                      fmt::format("arctan {:.4g} = {:.2f}°; the design α = {:.4g}° {}", b.mu_belt, tilt_deg_max,
+                                  deg(d.tilt), verdict_both(deg(d.tilt), 0.0, tilt_deg_max, 0.0, 37.5))));
   A.add(audit_compare("lateral.partition_spacing_min_mm", "L_G lower bound L", "mm", 40.0, mm(L), 0.005, "eq. (1)"));
   A.add(audit_compare("lateral.partition_spacing_max_mm", "L_G upper bound √2·L", "mm", 56.57, mm(kSqrt2 * L), 0.005,
                       "eq. (1)"));
@@ -213,16 +251,28 @@ LimitsResult evaluate_limits(const FeedSpec& spec) {
                       std::string(why_d) + "; negative: the row tips even at d = 0"));
   A.add(audit_compare("lateral.d_max_40_mm_per_s2_mm", "d_max, eq. (1) re-derived, a = 40 mm/s² (unit-slip reading)",
                       "mm", 28.22, mm(tip_height_max(m, L, b.mu_tray, 0.040, d.tilt, g)), 0.005, why_d));
+  const double d_support = mm(push_tip_height(m, L, b.mu_tray, d.lateral_acceleration, d.tilt, g));
+  A.add(audit_compare("lateral.d_max_floor_support_mm",
+                      fmt::format("d_max, eq. (1) with the floor's support G cos α, a = {:.4g} m/s²", d.lateral_acceleration),
+                      "mm", 28.22, d_support, 0.005,
+                      "f_n2 read as the support G cos α (printed μ1·G cos α) and the restoring moment of the weight's "
+                      "component normal to the tray: the simulation's push balance, the closest reading found"));
   A.add(audit_compare("lateral.d_max_printed_eq2_mm", "d_max, eq. (2) as printed, n = 8, a = 40 m/s²", "mm", 28.22,
                       mm(tip_height_max_printed(8, m, L, b.mu_tray, 40.0, d.tilt, g)), 0.005,
                       "the printed formula does not give the printed figure either"));
   A.add(audit_compare("linkage.slot_lower_min_mm", "L_D1 ≥ L_x(1 − cos θ)", "mm", 5.36, mm(ld1_min), 0.005, "eq. (4)"));
   A.add(audit_compare("linkage.slot_upper_max_mm", "L_D2 ≤ L_x cos θ", "mm", 34.64, mm(d.arm_length * c), 0.005,
                       "eq. (4)"));
+  const double ld2_cos45 = d.arm_length * (c - std::cos(units::kPi / 4.0));
   A.add(audit_compare("linkage.slot_upper_min_mm", "L_D2 ≥ L_x(cos θ − sin θ)", "mm", 6.36, mm(d.arm_length * (c - s)),
                       0.005,
-                      "6.36 = L_x(cos 30° − cos 45°): the printed equation is not the one used; the design 25 mm "
-                      "passes both"));
+                      fmt::format("L_x(cos θ − cos 45°) = {:.2f} mm{}; the design L_D2 = {:.4g} mm {}", mm(ld2_cos45),
+                                  std::fabs(mm(ld2_cos45) - 6.36) < 0.005 ? ", the paper's figure: the printed equation "
+                                                                             "is not the one used"
+                                                                           : "",
+                                  mm(d.slot_upper),
+                                  verdict_both(mm(d.slot_upper), mm(d.arm_length * (c - s)), mm(d.arm_length * c),
+                                               mm(ld2_cos45), mm(d.arm_length * c)))));
   A.add(audit_compare("longitudinal.rod_height_min_mm", "L_s lower bound L", "mm", 40.0, mm(L), 0.005, "eq. (6)"));
   A.add(audit_compare("longitudinal.rod_height_max_mm", "L_s upper bound √2·L", "mm", 56.57, mm(kSqrt2 * L), 0.005,
                       "eq. (6)"));
@@ -233,11 +283,12 @@ LimitsResult evaluate_limits(const FeedSpec& spec) {
     row.unit = "mm";
     row.computed = ls_eq6;
     row.verdict = Verdict::kDerived;
-    row.reason = "subtracts N·mm from N; below L, so it does not bind";
+    row.reason = std::string("subtracts N·mm from N; ") + (ls_eq6 < mm(L) ? "below L, so it does not bind" : "above L: it binds");
     A.add(row);
   }
   A.add(audit_compare("longitudinal.conveyor_blocks_max", "n' ≤ L_k/L", "", 12.25, np_len, 0.005,
-                      fmt::format("the yield-force condition gives n' ≤ {:.0f} and does not bind", np_yield)));
+                      fmt::format("the yield-force condition gives n' ≤ {:.0f} and {}", np_yield,
+                                  np_yield < np_len ? "binds first" : "does not bind")));
   {
     AuditRow row;
     row.id = "timing.belt_acceleration_m_per_s2";

@@ -80,6 +80,7 @@ const char* to_string(Fate f) {
     case Fate::kCrushed: return "crushed";
     case Fate::kOverfill: return "overfill";
     case Fate::kDoubleFeed: return "double_feed";
+    case Fate::kUnpushed: return "unpushed";
   }
   return "unknown";
 }
@@ -98,12 +99,31 @@ namespace {
 struct Slot {
   Block b;
   int row = 0, index = 0;
-  bool on_belt = true;  // false: lost in the frame or jammed under the rod
+  bool on_belt = true;  // false: left in the frame, jammed under the rod or removed at the stop bar
+  bool double_fed = false;
   Fate fate = Fate::kPicked;
   double start = 0, y0 = 0, ready = kNaN, leave = 0;
   double a1 = 0;
   bool queued = false;
+  // A block keeps its first failure: one that toppled in the push still rides the belt on its
+  // side (a cube is a cube) and takes part in the queue, but stays counted as toppled.
+  void fail(Fate f) {
+    if (fate == Fate::kPicked) fate = f;
+  }
 };
+
+// The lateral push of one block (seed 003, section 2.2): whether the partition engages it, and
+// whether its push, at the middle of the band it covers, tips the block rather than sliding it.
+Fate lateral_fate(const FeedSpec& spec, const Block& b, double accel) {
+  const DeviceSpec& D = spec.device;
+  const double d = D.frame_bottom_height;
+  const double h = push_height(b.edge, d, D.partition_height);
+  if (std::isnan(h)) return Fate::kUnpushed;
+  const bool tips = spec.sim.push == PushModel::kAsPrinted
+                        ? d > tip_height_max(b.mass, b.edge, b.mu_tray, accel, D.tilt, D.gravity)  // seed 003, eq. (1)
+                        : push_tips(push_balance(b.mass, b.mu_tray, accel, D.tilt, D.gravity), b.edge, h);
+  return tips ? Fate::kTipLateral : Fate::kPicked;
+}
 
 // Simulates one line; `slots` holds its blocks in feeding order (rows, front block first).
 Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& slots) {
@@ -114,7 +134,7 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
   Counts c;
   c.blocks = static_cast<long>(slots.size());
 
-  // Pass 1, per row: the lateral push (tipping, eq. 1) and the entry under the guide rod
+  // Pass 1, per row: the lateral push (engagement and tipping, eq. 1) and the entry under the guide rod
   // (jamming); both depend on the block alone. A jam holds the rest of its row until cleared.
   for (int r = 0; r < rows; ++r) {
     const double release = r * ct.period + ct.release_offset;
@@ -126,16 +146,16 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
       s.y0 = y;
       y += s.b.edge;
       s.a1 = belt_acceleration(s.b.mu_belt, D.tilt, g);  // seed 003, eq. (8), this block's μ2
-      if (D.frame_bottom_height > tip_height_max(s.b.mass, s.b.edge, s.b.mu_tray, ct.peak_accel, D.tilt, g)) {
-        s.on_belt = false;  // seed 003, eq. (1): the pushed block tips in the frame
-        s.fate = Fate::kTipLateral;
+      s.fate = lateral_fate(spec, s.b, ct.peak_accel);
+      if (s.fate == Fate::kUnpushed) {
+        s.on_belt = false;  // the partition passed over it: left in the frame
         s.leave = release;
         continue;
       }
       s.start = hold;
       if (lean_height(s.b.edge, s.b.lean) > D.rod_height) {
         s.on_belt = false;  // taller than the rod with its lean: stuck at the rod entrance
-        s.fate = Fate::kJam;
+        s.fail(Fate::kJam);
         s.leave = hold + spec.pickup.jam_clear_time;
         hold = s.leave;
       }
@@ -167,7 +187,7 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
       }
       const double free_y = s.y0 - feed_distance(t_close - s.start, s.a1, v2);
       if (std::max(free_y, ahead) > D.conveyor_length - s.b.edge + kEps) {
-        s.fate = Fate::kOverfill;  // the closing stop bar lands on it
+        s.fail(Fate::kOverfill);  // the closing stop bar lands on it
         s.on_belt = false;
         s.leave = t_close;
         continue;
@@ -188,7 +208,8 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
 
     // Double feed: it reaches the pick point before the picker has lifted the last block clear.
     if (have_prev && s.ready < last_grip + spec.pickup.clear_time - kEps) {
-      s.fate = Fate::kDoubleFeed;
+      s.fail(Fate::kDoubleFeed);
+      s.double_fed = true;
       s.leave = s.ready;
       prev_pick = s.ready;  // the next block closes up behind this one from here
       prev_edge = s.b.edge;
@@ -207,7 +228,7 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
     const double barrier = s.b.lean >= units::kPi / 4.0 - D.tilt
                                ? 0.0
                                : g * s.b.edge / std::sqrt(2.0) * (1.0 - std::sin(0.75 * units::kPi - D.tilt - s.b.lean));
-    if (rod_misses && 3.0 / 16.0 * v_imp * v_imp >= barrier) s.fate = Fate::kTipBelt;
+    if (rod_misses && 3.0 / 16.0 * v_imp * v_imp >= barrier) s.fail(Fate::kTipBelt);
 
     // Crushing: eq. (7) force of the blocks queued behind it when it is picked, against its yield force.
     if (s.fate == Fate::kPicked) {
@@ -269,7 +290,7 @@ LoadOutcome simulate_load(const FeedSpec& spec, const CycleTiming& timing, std::
       finish[static_cast<std::size_t>(l)] = std::max(finish[static_cast<std::size_t>(l)], s.leave);
       if (trace)
         trace->push_back(BlockEvent{l, s.row, s.index, s.fate, s.b.edge, s.start, s.y0,
-                                    s.on_belt || s.fate == Fate::kDoubleFeed ? s.ready : kNaN, s.leave, s.queued});
+                                    s.on_belt || s.double_fed ? s.ready : kNaN, s.leave, s.queued});
     }
   }
 
@@ -320,9 +341,17 @@ SimResult simulate(const FeedSpec& spec, const CycleTiming& timing, const RunOpt
   const int reps = spec.sim.replicates;
   r.replicates.resize(static_cast<std::size_t>(reps));
   // Replicates are independent streams; the static schedule only decides who computes which.
+  // A cancel request skips the replicates not yet started; the result is then marked cancelled.
 #pragma omp parallel for schedule(static) num_threads(std::max(1, opt.threads))
   for (int i = 0; i < reps; ++i)
-    r.replicates[static_cast<std::size_t>(i)] = simulate_load(spec, timing, opt.seed, static_cast<std::uint64_t>(i), false);
+    if (!opt.cancelled())
+      r.replicates[static_cast<std::size_t>(i)] = simulate_load(spec, timing, opt.seed, static_cast<std::uint64_t>(i), false);
+  if (opt.cancelled()) {
+    r.summary.status = Status::kCancelled;
+    r.summary.message = "cancelled";
+    r.replicates.clear();
+    return r;
+  }
 
   // Reduction in replicate order.
   std::vector<double> y1, y2, ep;

@@ -1,5 +1,6 @@
 // The `tdk feed` verbs end to end through the CLI: exit codes, JSON on stdout, nothing written on
 // an input error, the clear message naming file and key.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -128,6 +129,58 @@ TEST(FeedCli, TimingWritesTheDiagram) {
   EXPECT_TRUE(fs::exists(o / "timing_events.csv"));
 }
 
+
+TEST(FeedCli, AFlagInMetresPerSecondSquaredReplacesTheStudysMillimetreKey) {
+  // The study sets lateral_acceleration_mm_per_s2 = 40; the documented flag of the other unit wins.
+  const CliRun r = tdk("feed limits " + kStudy + " -q --json --lateral_acceleration_m_per_s2 40 -o " +
+                           fresh("accel").string(),
+                       "accel");
+  EXPECT_EQ(r.rc, 3) << r.err;  // 40 m/s² tips every row at d = 0: the d limit fails
+  EXPECT_EQ(r.err.find("unknown"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  bool seen = false;
+  for (const auto& c : j["checks"])
+    if (c["id"] == "lateral.frame_bottom_height_mm") {
+      seen = true;
+      EXPECT_FALSE(c["pass"].get<bool>());
+    }
+  EXPECT_TRUE(seen);
+}
+
+TEST(FeedCli, AnInvalidPushLawIsExit2ForTheLimits) {
+  const fs::path o = fresh("law");
+  const CliRun r = tdk("feed limits " + kStudy + " -q --push_law teleport -o " + o.string(), "law");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("device.push_law"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(o));
+}
+
+TEST(FeedCli, TheAuditReasonFollowsTheSlotLength) {
+  const CliRun r = tdk("feed audit " + kStudy + " -q --set device.slot_upper_mm=10 -o " + fresh("slot").string(), "slot");
+  EXPECT_EQ(r.rc, 0) << r.err;
+  EXPECT_EQ(r.out.find("25 mm passes both"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("10 mm passes the paper's bound but not the computed one"), std::string::npos) << r.out;
+}
+
+TEST(FeedCli, OneSigtermStopsALongSimulationWithinASecondWithExit130) {
+  const fs::path dir = fresh("sigterm");
+  fs::create_directories(dir);
+  // 100000 loads take several seconds uninterrupted; the signal comes after 0.5 s.
+  const std::string run = std::string(TDK_CLI_PATH) + " feed simulate " + kStudy + " -q --replicates 100000 -o " +
+                          (dir / "o").string() + " >/dev/null 2>&1";
+  const std::string script = run + " & pid=$!; sleep 0.5; t0=$(date +%s%N); kill -TERM $pid; wait $pid; rc=$?; " +
+                             "t1=$(date +%s%N); echo $rc $(( (t1 - t0) / 1000000 ))";
+  const std::string cmd = "sh -c '" + script + "' > " + (dir / "result").string();
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream f(dir / "result");
+  int rc = -1;
+  long ms = -1;
+  f >> rc >> ms;
+  EXPECT_EQ(rc, 130);
+  EXPECT_GE(ms, 0);
+  EXPECT_LT(ms, 1000);  // the brief's bound: one signal stops the run within 1 s
+  EXPECT_FALSE(fs::exists(dir / "o" / "summary.json"));
+}
 }  // namespace
 
 namespace {
@@ -149,6 +202,27 @@ TEST(FeedCli, SweepOverABoxBehnkenDesignFitsQuadraticModels) {
   EXPECT_TRUE(j["models"].contains("Y2_percent"));
   EXPECT_TRUE(fs::exists(o / "sweep_doe.toml"));
   EXPECT_TRUE(fs::exists(o / "model_Y1_percent.csv"));
+
+  // `tdk doe analyze` on the file the sweep wrote fits the model the sweep compared with the paper.
+  const CliRun d = tdk("doe analyze " + (o / "sweep_doe.toml").string() + " -q --json -o " + fresh("bbd_doe").string(),
+                       "bbd_doe");
+  ASSERT_EQ(d.rc, 0) << d.err;
+  const auto dj = nlohmann::json::parse(d.out);
+  double sweep_x1 = NAN, doe_x1 = NAN;
+  for (const auto& t : j["models"]["Y2_percent"]["terms"])
+    if (t["term"] == "X1") sweep_x1 = t["simulated_estimate"].get<double>();
+  for (const auto& resp : dj["responses"])
+    if (resp["name"] == "Y2_percent")
+      for (const auto& c : resp["coefficients"])
+        if (c["term"] == "X1") doe_x1 = c["estimate"].get<double>();
+  // Same data, same engine: only the CSV's decimal print separates them (17 significant digits).
+  EXPECT_NEAR(sweep_x1, doe_x1, 1e-9 * (1.0 + std::fabs(doe_x1)));
+
+  // Without --json the terminal shows the comparison with the runs and loads behind it.
+  const CliRun t = tdk("feed sweep " + study.string() + " -q -o " + fresh("bbd_text").string(), "bbd_text");
+  ASSERT_EQ(t.rc, 0) << t.err;
+  EXPECT_NE(t.out.find("15 runs × 5 loads"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("X1^2"), std::string::npos) << t.out;
 }
 
 }  // namespace

@@ -157,5 +157,82 @@ TEST(FeedStudy, AccelerationUnitMustBeNamed) {
   EXPECT_DOUBLE_EQ(s.device.lateral_acceleration, 40.0);
 }
 
+
+TEST(FeedStudy, AFlagOfOneUnitReplacesTheStudysKeyOfTheOther) {
+  // The study gives lateral_acceleration_mm_per_s2; the command line sets the m/s² key.
+  const io::Overrides o = {{"device.lateral_acceleration_m_per_s2", "40"}};
+  io::Study st = io::Study::parse("[device]\nlateral_acceleration_mm_per_s2 = 40\n", "s.toml", o);
+  FeedParseOptions opt;
+  opt.overridden = {"device.lateral_acceleration_m_per_s2"};
+  const FeedSpec s = parse_feed_spec(st.root(), opt);
+  EXPECT_NO_THROW(st.finish());
+  EXPECT_DOUBLE_EQ(s.device.lateral_acceleration, 40.0);
+  // Both in the file, neither overridden: still an input error.
+  io::Study both = io::Study::parse(
+      "[device]\nlateral_acceleration_mm_per_s2 = 40\nlateral_acceleration_m_per_s2 = 40\n", "both.toml");
+  parse_feed_spec(both.root());
+  EXPECT_THROW(both.finish(), InputError);
+}
+
+TEST(FeedStudy, AnUnknownPushLawIsAnInputErrorForEveryVerb) {
+  io::Study st = io::Study::parse("[device]\npush_law = \"teleport\"\n", "law.toml");
+  parse_feed_spec(st.root());  // the limits' parse, not only the simulation's
+  try {
+    st.finish();
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].key, "device.push_law");
+    EXPECT_NE(e.problems()[0].message.find("harmonic"), std::string::npos) << e.problems()[0].message;
+  }
+}
+
+TEST(FeedStudy, ValidateForSimulationNamesKeyValueAndBound) {
+  FeedSpec s;
+  s.device.tilt = units::to_rad(40.0);  // above arctan 0.754 = 37.02°
+  s.device.blocks_per_row = 9;        // 9 × 42.5 mm > 340 mm
+  const auto p = validate_for_simulation(s);
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[0].key, "device.tilt_deg");
+  EXPECT_NE(p[0].message.find("40"), std::string::npos) << p[0].message;
+  EXPECT_NE(p[0].hint.find("37.02"), std::string::npos) << p[0].hint;
+  EXPECT_EQ(p[1].key, "device.blocks_per_row");
+  EXPECT_NE(p[1].message.find("340"), std::string::npos) << p[1].message;
+  EXPECT_TRUE(validate_for_simulation(FeedSpec{}).empty());
+}
+
+TEST(FeedAudit, TheSlotReasonIsBuiltFromTheDesignValue) {
+  auto reason = [](const LimitsResult& r) { return r.audit.find("linkage.slot_upper_min_mm")->reason; };
+  const std::string paper = reason(evaluate_limits(builtin()));
+  EXPECT_NE(paper.find("25 mm passes both"), std::string::npos) << paper;
+  // 10 mm: inside the paper's 6.36 ... 34.64, below the computed 14.64.
+  const std::string ten = reason(evaluate_limits(builtin({{"device.slot_upper_mm", "10"}})));
+  EXPECT_EQ(ten.find("passes both"), std::string::npos) << ten;
+  EXPECT_NE(ten.find("10 mm passes the paper's bound but not the computed one"), std::string::npos) << ten;
+}
+
+// The push on one block (eq. 1 per block, supports as supports), against hand-written forces.
+TEST(FeedPush, TheBlockTipsWhereThePushMomentExceedsTheWeightsNormalMoment) {
+  const double m = 0.085, L = 0.040, mu = 0.587, a = 0.04, g = 9.8, alpha = units::to_rad(30.0);
+  const PushBalance f = push_balance(m, mu, a, alpha, g);
+  // At 30° the row holds itself on the slope (tan 30° < μ1): the side plate carries nothing.
+  EXPECT_DOUBLE_EQ(f.support, m * g * std::cos(alpha));
+  EXPECT_DOUBLE_EQ(f.resistance, m * a + mu * m * g * std::cos(alpha));
+  // Slide-or-tip: tips when R·(L + d)/2 > N·L/2, i.e. d > L·(N/R − 1) = 27.60 mm.
+  const double d_tip = push_tip_height(m, L, mu, a, alpha, g);
+  EXPECT_NEAR(d_tip, L * (1.0 / (mu + a / (g * std::cos(alpha))) - 1.0), 1e-15);
+  EXPECT_NEAR(units::to_mm(d_tip), 27.60, kPrint2);
+  EXPECT_FALSE(push_tips(f, L, push_height(L, d_tip - 1e-6, 0.050)));
+  EXPECT_TRUE(push_tips(f, L, push_height(L, d_tip + 1e-6, 0.050)));
+  // The band the partition covers: (d + L)/2; d + H/2 for a partition shorter than L − d; none above L.
+  EXPECT_DOUBLE_EQ(push_height(L, 0.010, 0.050), 0.025);
+  EXPECT_DOUBLE_EQ(push_height(L, 0.010, 0.020), 0.020);
+  EXPECT_TRUE(std::isnan(push_height(L, L, 0.050)));
+  // At 40°, tan α > μ1: the side plate holds G(sin α − μ1 cos α) and its friction adds to R.
+  const double steep = units::to_rad(40.0);
+  const PushBalance s = push_balance(m, mu, 0.0, steep, g);
+  EXPECT_NEAR(s.resistance, mu * m * g * std::cos(steep) + mu * m * g * (std::sin(steep) - mu * std::cos(steep)), 1e-15);
+}
+
 }  // namespace
 }  // namespace tdk::feeding

@@ -1,10 +1,13 @@
 // The feeding-line simulation against cases with known answers, and its determinism.
+#include <atomic>
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "tdk/doe/design.hpp"
 #include "tdk/feeding/limits.hpp"
 #include "tdk/feeding/simulate.hpp"
+#include "tdk/feeding/sweep.hpp"
 
 namespace tdk::feeding {
 namespace {
@@ -149,6 +152,118 @@ TEST(FeedSimulation, BlocksFollowTheStudyDistributions) {
   // Mean mass: sd 6.98 g/√n = 0.05 g; 5 sd = 0.25 g. CV: standard error ≈ 0.04 % abs; allow 0.3 %.
   EXPECT_NEAR(mean, b.mass_mean, 2.5e-4);
   EXPECT_NEAR(sd / mean, b.mass_cv, 0.003);
+}
+
+
+// ---- The frame bottom height d (the paper's factor X1): the partition's push on each block ----
+
+long fate(const SimResult& r, Fate f) { return r.total.fate[static_cast<int>(f)]; }
+
+TEST(FeedFrameHeight, APartitionAboveEveryBlockMissesItAndNothingIsPicked) {
+  FeedSpec s;  // the study's spread: edges 39.0 ... 42.5 mm
+  s.device.frame_bottom_height = 0.0430;  // the partition's band starts above the largest block
+  s.sim.replicates = 3;
+  const SimResult r = simulate(s, timing(8.0), RunOptions{});
+  EXPECT_EQ(fate(r, Fate::kUnpushed), r.total.blocks);
+  EXPECT_DOUBLE_EQ(r.success_rate.max, 0.0);
+}
+
+TEST(FeedFrameHeight, AboveTheTippingHeightOfIdenticalBlocksEveryBlockTips) {
+  FeedSpec s = identical_blocks();
+  const CycleTiming ct = timing(8.0);
+  const double d_tip = push_tip_height(s.block.mass, s.block.edge, s.block.mu_tray, ct.peak_accel, s.device.tilt,
+                                       s.device.gravity);
+  s.device.frame_bottom_height = d_tip + 1e-4;  // 0.1 mm above: the push tips every block
+  const SimResult r = simulate(s, ct, RunOptions{});
+  EXPECT_EQ(fate(r, Fate::kTipLateral), r.total.blocks);
+  EXPECT_DOUBLE_EQ(r.success_rate.max, 0.0);
+}
+
+TEST(FeedFrameHeight, AtTheCentreOfTheWindowIdenticalBlocksAreAllPicked) {
+  FeedSpec s = identical_blocks();
+  const CycleTiming ct = timing(8.0);
+  // The window of d for a nominal block: [0, d_tip) (the partition engages it and slides it).
+  s.device.frame_bottom_height = 0.5 * push_tip_height(s.block.mass, s.block.edge, s.block.mu_tray, ct.peak_accel,
+                                                       s.device.tilt, s.device.gravity);
+  const SimResult r = simulate(s, ct, RunOptions{});
+  EXPECT_EQ(fate(r, Fate::kPicked), r.total.blocks);
+  EXPECT_DOUBLE_EQ(r.success_rate.min, 1.0);
+}
+
+TEST(FeedFrameHeight, TheTippedFractionIsTheFrictionTailThePushBalancePredicts) {
+  FeedSpec s = identical_blocks();
+  s.block.friction_cv = 0.05;
+  s.device.frame_bottom_height = 0.025;
+  s.sim.replicates = 20;
+  const CycleTiming ct = timing(8.0);
+  // A block tips when μ1·N + m·a > N·L/(L + d) (side plate idle for μ1 > tan 30°): a threshold on
+  // μ1, whose draws are normal with the study's CV, so the tipped fraction is a normal tail.
+  const double N = s.block.mass * s.device.gravity * std::cos(s.device.tilt);
+  const double L = s.block.edge, d = s.device.frame_bottom_height;
+  const double mu_crit = L / (L + d) - s.block.mass * ct.peak_accel / N;
+  const double z = (mu_crit / s.block.mu_tray - 1.0) / s.block.friction_cv;
+  const double p = 0.5 * std::erfc(z / std::sqrt(2.0));
+  const SimResult r = simulate(s, ct, RunOptions{});
+  const double n = static_cast<double>(r.total.blocks), tipped = static_cast<double>(fate(r, Fate::kTipLateral));
+  ASSERT_GT(p, 0.05);  // a tail that 3840 blocks resolve
+  // Binomial sampling error of the fraction: sqrt(p(1 − p)/n) ≈ 0.006 at p ≈ 0.17; allow 4 of them.
+  EXPECT_NEAR(tipped / n, p, 4.0 * std::sqrt(p * (1.0 - p) / n));
+}
+
+// The paper's Box-Behnken experiment (Table 2: d 5-25 mm, rod 45-55 mm, speed 80-140 mm/s; 17 runs)
+// on the simulated device, fitted by the doe engine's quadratic model (partial SS, as Table 4).
+// Four loads per run (768 blocks): the X1 effect is ~8 points against a run-to-run sd below 1.
+TEST(FeedFrameHeight, VirtualBoxBehnkenGivesX1AndItsSquareThePapersSignsAndSignificance) {
+  SweepSpec w;
+  w.design = "box_behnken";
+  w.keys = {"device.frame_bottom_height_mm", "device.rod_height_mm", "device.conveyor_speed_mm_per_s"};
+  w.labels = w.keys;
+  w.low = {5.0, 45.0, 80.0};
+  w.high = {25.0, 55.0, 140.0};
+  const doe::Design bbd = doe::box_behnken(3, 5);
+  ASSERT_EQ(bbd.rows(), 17);
+  for (int r = 0; r < bbd.rows(); ++r) w.coded.push_back({bbd.coded(r, 0), bbd.coded(r, 1), bbd.coded(r, 2)});
+  const auto make = [&](std::size_t r) {
+    FeedSpec s;  // the paper's device (examples/seed003_feed.toml is the defaults)
+    s.sim.replicates = 4;
+    s.device.frame_bottom_height = 1e-3 * w.actual(r, 0);
+    s.device.rod_height = 1e-3 * w.actual(r, 1);
+    s.device.conveyor_speed = 1e-3 * w.actual(r, 2);
+    return s;
+  };
+  RunOptions opt;
+  opt.seed = 2022;
+  const SweepResult res = run_sweep(w, make, opt);
+  ASSERT_EQ(res.runs.size(), 17u);
+  const std::vector<ResponseModel> models = analyze_sweep(w, res);
+  ASSERT_TRUE(models[1].sim.has_value()) << models[1].error;
+  int seen = 0;
+  for (const TermComparison& t : models[1].terms)
+    if (t.term == "X1" || t.term == "X1^2") {
+      ++seen;
+      EXPECT_LT(t.sim_estimate, 0.0) << t.term;  // the paper: −1.07 and −1.77
+      EXPECT_LT(t.sim_p, 0.05) << t.term;        // the paper: p < 0.0001 for both
+    }
+  EXPECT_EQ(seen, 2);
+}
+
+TEST(FeedSimulation, ACancelRequestStopsTheRunAndMarksIt) {
+  FeedSpec s;
+  s.sim.replicates = 1000;
+  std::atomic<bool> cancel{true};
+  RunOptions opt;
+  opt.cancel = &cancel;
+  const SimResult r = simulate(s, timing(8.0), opt);
+  EXPECT_EQ(r.summary.status, Status::kCancelled);
+  EXPECT_TRUE(r.replicates.empty());
+  SweepSpec w;
+  w.keys = {"device.rod_height_mm"};
+  w.low = {45.0};
+  w.high = {55.0};
+  w.coded = {{-1.0}, {1.0}};
+  const SweepResult sw = run_sweep(w, [&](std::size_t) { return s; }, opt);
+  EXPECT_EQ(sw.summary.status, Status::kCancelled);
+  EXPECT_TRUE(sw.runs.empty());
 }
 
 }  // namespace

@@ -25,6 +25,32 @@ double tip_height_max_printed(int n, double m, double edge, double mu_tray, doub
 /// Lateral acceleration at which a row tips at d = 0 (eq. 1 re-derived), m/s².
 double tip_acceleration_at_zero_height(double m, double edge, double mu_tray, double tilt, double g);
 
+/// Forces on one block of a pushed row, per block (SI): the floor's support N = G·cos α, and the
+/// lateral resistance R = m·a + μ1·N + μ1·S with S = max(0, G·(sin α − μ1·cos α)) the side plate's
+/// share of the downslope weight. This is eq. (1) with f_n2 read as the floor's support (the
+/// printed f_n2 = μ1·G·cos α puts μ1 into a support, and f_2 = n·μ1·f_n2 applies it again) and
+/// the restoring moment taken from the weight's component normal to the tray, N·L/2 (the
+/// downslope component is parallel to the tipping edge and has no moment about it).
+struct PushBalance {
+  double support = 0.0;     ///< N, N
+  double resistance = 0.0;  ///< R, N
+};
+PushBalance push_balance(double m, double mu_tray, double a, double tilt, double g);
+
+/// Height above the tray floor at which a partition (bottom at `d`, height `partition_height`)
+/// pushes a block of edge L: the middle of the band of the block's face it covers,
+/// (d + min(L, d + H))/2, i.e. eq. (1)'s (L + d)/2 for a partition taller than the block. NaN when
+/// d ≥ L: the partition passes over the block and never engages it. m.
+double push_height(double edge, double d, double partition_height);
+
+/// Whether a block tips in the push instead of sliding: R·h > N·L/2 (eq. 1 per block, with
+/// push_balance's forces and push_height's h). Precondition: h finite.
+bool push_tips(const PushBalance& f, double edge, double h);
+
+/// Largest frame-bottom height at which a block of edge L slides rather than tips, with
+/// push_balance's forces and a partition taller than the block: d = L·N/R − L, m.
+double push_tip_height(double m, double edge, double mu_tray, double a, double tilt, double g);
+
 /// Blocks per row allowed by the yield force, eq. (3): (n − 1)·μ1·G·(sin α + μ1 cos α) ≤ F'.
 double blocks_per_row_yield_max(double m, double mu_tray, double yield, double tilt, double g);
 

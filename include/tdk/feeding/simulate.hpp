@@ -4,7 +4,10 @@
 // are computed in closed form per block (push, release, travel, queueing, pick), so a frame of 4
 // lines costs microseconds. Failure modes come from the same mechanics as the limits
 // (limits.hpp), checked block by block with each block's own size, mass and friction:
-//   tip_lateral  d above the block's eq. (1) limit at the push's peak acceleration: lost in the frame
+//   unpushed     the partition's band [d, d + H] misses the block (d ≥ its edge): left in the frame
+//   tip_lateral  the partition's push, at the middle of the band it covers on the block, tips the
+//                block instead of sliding it (eq. 1 per block, the study's push model): it rides the
+//                belt on its side like any block and is counted as a failure (its first one)
 //   jam          the block's height with its lean above the guide rod: removed, the line stalls
 //   tip_belt     rod above the catch height and the arrival impact tips the block past balance
 //   crushed      eq. (7) queue force of the blocks behind above the block's yield force
@@ -51,9 +54,9 @@ struct CycleTiming {
   double release_offset = 0.0;  ///< release time of a row after its cycle starts, s
 };
 
-enum class Fate : std::uint8_t { kPicked, kTipLateral, kJam, kTipBelt, kCrushed, kOverfill, kDoubleFeed };
+enum class Fate : std::uint8_t { kPicked, kTipLateral, kJam, kTipBelt, kCrushed, kOverfill, kDoubleFeed, kUnpushed };
 const char* to_string(Fate f);
-constexpr int kFateCount = 7;
+constexpr int kFateCount = 8;
 
 /// What happened to one block (for the timing diagram and the per-block CSV).
 struct BlockEvent {

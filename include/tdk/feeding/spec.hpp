@@ -35,6 +35,7 @@ struct DeviceSpec {
   int frame_rows = 6;               ///< rows in one frame
   int blocks_per_row = 8;           ///< n
   double frame_bottom_height = 0.0107;  ///< d, frame bottom above the tray floor, m
+  double partition_height = 0.050;  ///< frame partition height, m (section 2.2: 50 mm)
   double lateral_acceleration = 0.04;   ///< a, peak lateral push acceleration, m/s²
   double lateral_speed = 0.040;         ///< top lateral push speed, m/s (section 3.1.1: 40 mm/s)
   std::string push_law = "constant_acceleration";  ///< motion law of the push (motion-law engine)
@@ -66,10 +67,17 @@ struct PaperVariants {
   bool slot_cos45 = false;        ///< L_D2 lower bound L_x(cos θ − cos 45°), as the paper's 6.36 mm implies
 };
 
+/// How the simulation balances a pushed block (eq. 1).
+enum class PushModel {
+  kFloorSupport,  ///< supports as supports, restoring moment N·L/2 (feeding::push_balance); tips near d = 28 mm
+  kAsPrinted,     ///< eq. (1) as printed (feeding::tip_height_max): μ1 inside the supports; tips near d = 94 mm
+};
+
 /// The simulation.
 struct SimSpec {
   int replicates = 100;   ///< independent frame loads
   int frames = 1;         ///< frames loaded one after the other in one replicate
+  PushModel push = PushModel::kFloorSupport;  ///< the lateral push's moment balance
 };
 
 struct FeedSpec {
