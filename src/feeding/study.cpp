@@ -149,8 +149,8 @@ FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
 
   // [paper]: the paper's printed variants (off by default).
   io::Section v = root.section("paper");
-  s.paper.eq2_as_printed = v.boolean("eq2_as_printed", false);
-  s.paper.slot_cos45 = v.boolean("slot_cos45", false);
+  s.paper.eq2_as_printed = v.boolean("eq2_as_printed", s.paper.eq2_as_printed);
+  s.paper.slot_cos45 = v.boolean("slot_cos45", s.paper.slot_cos45);
 
   // [simulate]
   io::Section m = root.section("simulate");
