@@ -257,9 +257,12 @@ LimitsResult evaluate_limits(const FeedSpec& spec) {
                       "mm", 28.22, d_support, 0.005,
                       "f_n2 read as the support G cos α (printed μ1·G cos α) and the restoring moment of the weight's "
                       "component normal to the tray: the simulation's push balance, the closest reading found"));
+  const double d_printed = mm(tip_height_max_printed(8, m, L, b.mu_tray, 40.0, d.tilt, g));
   A.add(audit_compare("lateral.d_max_printed_eq2_mm", "d_max, eq. (2) as printed, n = 8, a = 40 m/s²", "mm", 28.22,
-                      mm(tip_height_max_printed(8, m, L, b.mu_tray, 40.0, d.tilt, g)), 0.005,
-                      "the printed formula does not give the printed figure either"));
+                      d_printed, 0.005,
+                      std::fabs(d_printed - 28.22) <= 0.005
+                          ? "the printed formula gives the printed figure"
+                          : "the printed formula does not give the printed figure either"));
   A.add(audit_compare("linkage.slot_lower_min_mm", "L_D1 ≥ L_x(1 − cos θ)", "mm", 5.36, mm(ld1_min), 0.005, "eq. (4)"));
   A.add(audit_compare("linkage.slot_upper_max_mm", "L_D2 ≤ L_x cos θ", "mm", 34.64, mm(d.arm_length * c), 0.005,
                       "eq. (4)"));
