@@ -20,7 +20,7 @@ struct Loaded {
 Loaded load(const Invocation& inv, bool for_simulation);
 
 /// Flags shared by the verbs (each overrides the study key of the same name).
-std::vector<FlagSpec> common_flags();
+std::vector<Flag> common_flags();
 
 /// The sweep verb (src/app/feed_sweep.cpp).
 Verb sweep_verb();
