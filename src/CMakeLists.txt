@@ -65,7 +65,7 @@ tdk_module(tray core io)
 # Mechanisms.
 tdk_module(cam core io kinematics tray)
 tdk_module(planetary core gears kinematics optim)
-tdk_module(feeding core io kinematics)
+tdk_module(feeding core io kinematics doe plot)
 # The registry and the command line's glue.
 tdk_module(app core kinematics optim gears io plot report doe dem tray cam planetary feeding)
 

@@ -1,8 +1,6 @@
 // `tdk feed`: the two-way progressive feeding device of the feeding-device paper (Hu et al. 2022).
 // Verbs: limits (alias check), audit, timing, simulate, sweep (feed_sweep.cpp). The library does
 // the work (tdk/feeding); this file parses flags, calls it and writes what it returns.
-#include <chrono>
-
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
@@ -19,12 +17,6 @@ namespace feed {
 
 using namespace tdk::feeding;
 
-namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-}  // namespace
-
 FeedSpec parse(const Invocation& inv, io::Section root, bool for_simulation) {
   FeedParseOptions opt;
   opt.for_simulation = for_simulation;
@@ -32,12 +24,11 @@ FeedSpec parse(const Invocation& inv, io::Section root, bool for_simulation) {
   return parse_feed_spec(root, opt);
 }
 
-Loaded load(const Invocation& inv, bool for_simulation) {
-  io::Study st = load_study(inv);
-  FeedSpec spec = parse(inv, st.root(), for_simulation);
-  st.root().accept("sweep");
-  st.finish();
-  return {std::move(st), spec};
+FeedSpec read(VerbContext& ctx, bool for_simulation) {
+  FeedSpec spec = parse(ctx.inv, ctx.study.root(), for_simulation);
+  ctx.study.root().accept("sweep");
+  ctx.study.finish();
+  return spec;
 }
 
 std::vector<Flag> common_flags() {
@@ -61,63 +52,41 @@ namespace {
 
 // ---- limits / audit ------------------------------------------------------------------------------
 
-// "24 figures: 10 agree, 12 differ, 2 derived", then the ids of those that differ.
-std::string audit_counts(const Audit& a) {
-  std::string s = fmt::format("{} figures: {} agree, {} differ, {} derived\n", a.rows.size(), a.count(Verdict::kAgrees),
-                              a.count(Verdict::kDiffers), a.count(Verdict::kDerived));
-  for (const AuditRow& row : a.rows)
-    if (row.verdict == Verdict::kDiffers) s += "  differs: " + row.id + "\n";
-  return s;
+VerbResult limits(VerbContext& ctx) {
+  const LimitsResult lr = evaluate_limits(read(ctx, false));
+  VerbResult r;
+  r.json = {{"checks", lr.checks.to_json()},
+            {"audit", lr.audit.to_json()},
+            {"derived", lr.derived.to_json()},
+            {"all_pass", lr.checks.all_pass()}};
+  r.text = lr.checks.to_text() + lr.checks.brief("limits at the design point") + "\n";
+  r.section.heading("Limits of eq. (1)–(8) at the design point");
+  r.section.checks(lr.checks, "each limit: the design's value, the window, pass or fail, the margin");
+  r.section.table(lr.derived, "intermediate values");
+  r.section.audit(lr.audit);
+  ctx.out.csv("limits.csv", lr.checks.to_table());
+  ctx.out.csv("derived.csv", lr.derived);
+  ctx.out.csv("audit.csv", lr.audit.to_table());
+  r.outcome = lr.checks.all_pass() ? Outcome::kOk : Outcome::kFailsRequirements;
+  return r;
 }
 
-VerbResult run_limits(const Invocation& inv, bool audit_only) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto [st, spec] = load(inv, false);
-  const LimitsResult lr = evaluate_limits(spec);
-
-  VerbResult r;
-  if (audit_only) {
-    r.json = {{"audit", lr.audit.to_json()}};
-    r.text = lr.audit.to_text() + audit_counts(lr.audit);
-    r.section.heading("The paper's figures against its equations");
-  } else {
-    r.json = {{"checks", lr.checks.to_json()},
-              {"audit", lr.audit.to_json()},
-              {"derived", lr.derived.to_json()},
-              {"all_pass", lr.checks.all_pass()}};
-    r.text = lr.checks.to_text() + fmt::format("{} of {} limits pass at the design point\n",
-                                               lr.checks.checks.size() - lr.checks.failures(), lr.checks.checks.size());
-    r.section.heading("Limits of eq. (1)–(8) at the design point");
-    r.section.checks(lr.checks, "each limit: the design's value, the window, pass or fail, the margin");
-    r.section.table(lr.derived, "intermediate values");
-  }
-  r.section.audit(lr.audit);
-  if (inv.write_files) {
-    io::OutputDir out(inv.out_dir, {.bom = inv.bom});
-    if (!audit_only) {
-      out.write_csv("limits.csv", lr.checks.to_table());
-      out.write_csv("derived.csv", lr.derived);
-    }
-    out.write_csv("audit.csv", lr.audit.to_table());
-    r.files = out.files();
-  }
-  r.exit_code = audit_only || lr.checks.all_pass() ? 0 : 3;
-  write_standard_files(inv, audit_only ? "feed audit" : "feed limits", st, r, seconds_since(t0));
-  return r;
+VerbResult audit(VerbContext& ctx) {
+  const LimitsResult lr = evaluate_limits(read(ctx, false));
+  return audit_result(ctx, "feed audit", "feed_audit", "The paper's figures against its equations", lr.audit);
 }
 
 // ---- timing --------------------------------------------------------------------------------------
 
-VerbResult run_timing(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto [st, spec] = load(inv, true);
+VerbResult timing(VerbContext& ctx) {
+  const FeedSpec spec = read(ctx, true);
   const CycleTiming ct = cycle_timing(spec);
   std::vector<BlockEvent> ev;
-  const LoadOutcome o = simulate_load(spec, ct, inv.run.seed, 0, true, &ev);
+  const LoadOutcome o = simulate_load(spec, ct, ctx.run().seed, 0, true, &ev);
   const Table events = events_table(ev), cycle = cycle_table(spec, ct, o);
-  const plot::Figure fig = timing_figure(spec, ev, ct);
+  const std::string fig = timing_figure(spec, ev, ct).svg();
   const PushTrace pt = push_trace(spec, ct, spec.device.frame_rows, 0.01);
-  const plot::Figure lat = lateral_push_figure(spec, pt);
+  const std::string lat = lateral_push_figure(spec, pt).svg();
 
   VerbResult r;
   r.json = {{"cycle", cycle.to_json()},
@@ -133,29 +102,23 @@ VerbResult run_timing(const Invocation& inv) {
       o.total.fate[0], o.total.blocks, o.total.empty_picks);
   r.section.heading("Timing of one line");
   r.section.table(cycle, "the push cycle against the pick-up cycle (nominal blocks)");
-  r.section.figure(fig.svg(), "each block's distance to the pick-up point against time; crosses: picks");
-  r.section.figure(lat.svg(), "lateral displacement of the frame, one partition spacing per push");
-  if (inv.write_files) {
-    io::OutputDir out(inv.out_dir, {.bom = inv.bom});
-    out.write_csv("timing_events.csv", events);
-    out.write_csv("timing_cycle.csv", cycle);
-    out.write_csv("lateral_push.csv", lateral_push_table(pt));
-    out.write_svg("timing_diagram.svg", fig.svg(), inv.png);
-    out.write_svg("lateral_push.svg", lat.svg(), inv.png);
-    r.files = out.files();
-  }
-  r.exit_code = o.total.fate[0] == o.total.blocks ? 0 : 3;
-  write_standard_files(inv, "feed timing", st, r, seconds_since(t0));
+  r.section.figure(fig, "each block's distance to the pick-up point against time; crosses: picks");
+  r.section.figure(lat, "lateral displacement of the frame, one partition spacing per push");
+  ctx.out.csv("timing_events.csv", events);
+  ctx.out.csv("timing_cycle.csv", cycle);
+  ctx.out.csv("lateral_push.csv", lateral_push_table(pt));
+  ctx.out.svg("timing_diagram.svg", fig);
+  ctx.out.svg("lateral_push.svg", lat);
+  r.outcome = o.total.fate[0] == o.total.blocks ? Outcome::kOk : Outcome::kFailsRequirements;
   return r;
 }
 
 // ---- simulate ------------------------------------------------------------------------------------
 
-VerbResult run_simulate(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto [st, spec] = load(inv, true);
+VerbResult simulate(VerbContext& ctx) {
+  const FeedSpec spec = read(ctx, true);
   const CycleTiming ct = cycle_timing(spec);
-  const SimResult sr = simulate(spec, ct, inv.run);
+  const SimResult sr = feeding::simulate(spec, ct, ctx.run());
   if (sr.summary.status == Status::kCancelled) throw Cancelled();
 
   VerbResult r;
@@ -164,7 +127,7 @@ VerbResult run_simulate(const Invocation& inv) {
   r.json["cycle_s"] = ct.period;
   r.json["lines"] = per_line.to_json();
   r.text = sim_text(sr);
-  const plot::Figure hist = replicate_figure(sr);
+  const std::string hist = replicate_figure(sr).svg();
   r.section.heading("The feeding line, simulated");
   r.section.note(
       "Simulated responses: a discrete-event model with blocks drawn from the study's distributions, "
@@ -176,16 +139,11 @@ VerbResult run_simulate(const Invocation& inv) {
        {"replicate loads", std::to_string(sr.replicates.size())}});
   r.section.table(fails, "failures by mode (blocks; percent of blocks, mean and sd over loads)");
   r.section.table(per_line, "per line: its own synchronisation (blocks fed when the first line finished) and success");
-  r.section.figure(hist.svg(), "Y1 and Y2 of each simulated load");
-  if (inv.write_files) {
-    io::OutputDir out(inv.out_dir, {.bom = inv.bom});
-    out.write_csv("failures.csv", fails);
-    out.write_csv("replicates.csv", replicate_table(sr));
-    out.write_csv("lines.csv", per_line);
-    out.write_svg("replicates.svg", hist.svg(), inv.png);
-    r.files = out.files();
-  }
-  write_standard_files(inv, "feed simulate", st, r, seconds_since(t0));
+  r.section.figure(hist, "Y1 and Y2 of each simulated load");
+  ctx.out.csv("failures.csv", fails);
+  ctx.out.csv("replicates.csv", replicate_table(sr));
+  ctx.out.csv("lines.csv", per_line);
+  ctx.out.svg("replicates.svg", hist);
   return r;
 }
 
@@ -201,16 +159,22 @@ Capability make_feed_capability() {
       "simulation, sweeps)";
   c.report_title = "The two-way progressive feeding device (Hu et al. 2022)";
   const auto flags = common_flags();
-  c.verbs.push_back(
-      {"limits", "Limits of eq. (1)-(8) at the design point: value, window, pass/fail, margin (exit 3 if one fails)",
-       flags, [](const Invocation& i) { return run_limits(i, false); }});
-  c.verbs.push_back({"check", "Same as limits", flags, [](const Invocation& i) { return run_limits(i, false); }});
-  c.verbs.push_back({"audit", "The paper's printed figures against its equations", flags,
-                     [](const Invocation& i) { return run_limits(i, true); }});
-  c.verbs.push_back(
-      {"timing", "Timing of one line with nominal blocks, and the timing diagram of one frame", flags, run_timing});
-  c.verbs.push_back(
-      {"simulate", "Stochastic simulation of the whole device over replicate loads", flags, run_simulate});
+  c.verbs = {
+      {.name = "limits",
+       .help = "Limits of eq. (1)-(8) at the design point: value, window, pass/fail, margin (exit 3 if one fails)",
+       .flags = flags,
+       .body = limits},
+      {.name = "check", .help = "Same as limits", .flags = flags, .body = limits},
+      {.name = "audit", .help = "The paper's printed figures against its equations", .flags = flags, .body = audit},
+      {.name = "timing",
+       .help = "Timing of one line with nominal blocks, and the timing diagram of one frame",
+       .flags = flags,
+       .body = timing},
+      {.name = "simulate",
+       .help = "Stochastic simulation of the whole device over replicate loads",
+       .flags = flags,
+       .body = simulate},
+  };
   c.verbs.push_back(sweep_verb());
   c.demo = {{"limits", "seed003_feed.toml", "seed003_feed_limits"},
             {"audit", "seed003_feed.toml", "seed003_feed_audit"},

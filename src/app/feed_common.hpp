@@ -12,12 +12,8 @@ namespace tdk::app::feed {
 /// `for_simulation` also records what makes a simulation impossible. Does not call finish().
 feeding::FeedSpec parse(const Invocation& inv, io::Section root, bool for_simulation);
 
-/// The invocation's study, read and checked (finish() called; [sweep] accepted), and its spec.
-struct Loaded {
-  io::Study study;
-  feeding::FeedSpec spec;
-};
-Loaded load(const Invocation& inv, bool for_simulation);
+/// The verb's study read into a spec and checked (finish() called; [sweep] accepted).
+feeding::FeedSpec read(VerbContext& ctx, bool for_simulation);
 
 /// Flags shared by the verbs (each overrides the study key of the same name).
 std::vector<Flag> common_flags();

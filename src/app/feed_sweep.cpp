@@ -1,7 +1,5 @@
 // `tdk feed sweep`: the simulated feeding line over a design of factor settings
 // (tdk/feeding/sweep.hpp), its quadratic model term by term beside the paper's, and the figures.
-#include <chrono>
-
 #include <fmt/format.h>
 
 #include "feed_common.hpp"
@@ -9,7 +7,6 @@
 #include "tdk/feeding/study.hpp"
 #include "tdk/feeding/sweep.hpp"
 #include "tdk/feeding/tables.hpp"
-#include "tdk/io/output.hpp"
 
 namespace tdk::app::feed {
 
@@ -67,17 +64,15 @@ void models(const SweepSpec& w, const SweepResult& res, VerbResult& out, Figures
   out.json["models"] = js;
 }
 
-VerbResult run_sweep(const Invocation& inv) {
-  const auto t0 = std::chrono::steady_clock::now();
+VerbResult sweep(VerbContext& ctx) {
   // The base study once, with every problem (sweep section included) reported at once.
-  io::Study st = load_study(inv);
-  parse(inv, st.root(), true);
-  const SweepSpec w = parse_sweep(st.root());
-  st.finish();
+  parse(ctx.inv, ctx.study.root(), true);
+  const SweepSpec w = parse_sweep(ctx.study.root());
+  ctx.study.finish();
 
   // Each run: the study again with its factors set; its own input problems name the run.
   const auto make_spec = [&](std::size_t r) {
-    Invocation sub = inv;
+    Invocation sub = ctx.inv;
     for (std::size_t f = 0; f < w.keys.size(); ++f)
       sub.overrides.emplace_back(w.keys[f], fmt::format("{:.17g}", w.actual(r, f)));
     io::Study rs = load_study(sub);
@@ -86,7 +81,7 @@ VerbResult run_sweep(const Invocation& inv) {
     rs.finish();
     return spec;
   };
-  const SweepResult res = feeding::run_sweep(w, make_spec, inv.run);
+  const SweepResult res = feeding::run_sweep(w, make_spec, ctx.run());
   if (res.summary.status == Status::kCancelled) throw Cancelled();
 
   const Table table = sweep_runs_table(w, res);
@@ -107,29 +102,25 @@ VerbResult run_sweep(const Invocation& inv) {
   } else {
     models(w, res, out, figures, tables);
   }
-  if (inv.write_files) {
-    io::OutputDir o(inv.out_dir, {.bom = inv.bom});
-    o.write_csv("sweep_runs.csv", table);
-    for (const auto& [name, t] : tables) o.write_csv(name, t);
-    if (w.keys.size() >= 2) {
-      o.write_csv("sweep_doe.csv", sweep_doe_table(w, res));
-      o.write_text("sweep_doe.toml", sweep_doe_study(w, "sweep_doe.csv"));
-    }
-    for (const auto& [name, svg] : figures) o.write_svg(name, svg, inv.png);
-    out.files = o.files();
+  ctx.out.csv("sweep_runs.csv", table);
+  for (const auto& [name, t] : tables) ctx.out.csv(name, t);
+  if (w.keys.size() >= 2) {
+    ctx.out.csv("sweep_doe.csv", sweep_doe_table(w, res));
+    ctx.out.text("sweep_doe.toml", sweep_doe_study(w, "sweep_doe.csv"));
   }
-  write_standard_files(inv, "feed sweep", st, out,
-                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  for (const auto& [name, svg] : figures) ctx.out.svg(name, svg);
   return out;
 }
 
 }  // namespace
 
 Verb sweep_verb() {
-  return {"sweep",
-          "Simulate the line over a grid, a Box-Behnken design or listed coded runs ([sweep]); prints the quadratic "
-          "model term by term beside the paper's; responses are simulated",
-          common_flags(), run_sweep};
+  return {.name = "sweep",
+          .help =
+              "Simulate the line over a grid, a Box-Behnken design or listed coded runs ([sweep]); prints the "
+              "quadratic model term by term beside the paper's; responses are simulated",
+          .flags = common_flags(),
+          .body = sweep};
 }
 
 }  // namespace tdk::app::feed
