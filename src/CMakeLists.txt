@@ -8,7 +8,7 @@
 # a module may use whatever the modules it names may use.
 #
 # Engines: core kinematics gears optim dem doe plot io report. Shared data: tray. Mechanisms: cam
-# planetary feeding (pot, thin later). app: the capability registry, on top of everything.
+# planetary feeding thin (pot later). app: the capability registry, on top of everything.
 set(TDK_THIRD_PARTY Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus Boost::boost
     NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads)
 set(TDK_MODULES "")
@@ -64,10 +64,11 @@ tdk_module(dem core io)
 tdk_module(tray core io)
 # Mechanisms.
 tdk_module(cam core io kinematics tray)
-tdk_module(planetary core gears kinematics optim)
-tdk_module(feeding core io kinematics)
+tdk_module(planetary core io gears kinematics optim plot)
+tdk_module(feeding core io kinematics doe plot)
+tdk_module(thin core kinematics tray)
 # The registry and the command line's glue.
-tdk_module(app core kinematics optim gears io plot report doe dem tray cam planetary feeding)
+tdk_module(app core kinematics optim gears io plot report doe dem tray cam planetary feeding thin)
 
 # Every folder under src/ is a module declared above.
 file(GLOB dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
