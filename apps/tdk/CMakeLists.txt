@@ -6,12 +6,13 @@ target_link_libraries(tdk_cli PRIVATE tdk::tdk CLI11::CLI11 tdk::options)
 # definitions (the registry and the global flags), so they never drift from the program.
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/tdk.1 ${CMAKE_CURRENT_BINARY_DIR}/tdk.bash ${CMAKE_CURRENT_BINARY_DIR}/_tdk
-  COMMAND sh -c "'$<TARGET_FILE:tdk_cli>' --man > tdk.1"
-  COMMAND sh -c "'$<TARGET_FILE:tdk_cli>' --completion bash > tdk.bash"
-  COMMAND sh -c "'$<TARGET_FILE:tdk_cli>' --completion zsh > _tdk"
+  COMMAND sh -c "\"$0\" --man > tdk.1" $<TARGET_FILE:tdk_cli>
+  COMMAND sh -c "\"$0\" --completion bash > tdk.bash" $<TARGET_FILE:tdk_cli>
+  COMMAND sh -c "\"$0\" --completion zsh > _tdk" $<TARGET_FILE:tdk_cli>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DEPENDS tdk_cli
-  COMMENT "tdk: man page and shell completions")
+  COMMENT "tdk: man page and shell completions"
+  VERBATIM)
 add_custom_target(tdk_cli_docs ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/tdk.1)
 
 include(GNUInstallDirs)
