@@ -265,7 +265,16 @@ TEST(PlanetaryCli, OneCtrlCStopsTheSearchWithExit130) {
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  ::usleep(500000);  // past start-up, inside the search
+  // Wait until tdk has installed its SIGINT handler (Linux: the SigCgt mask in /proc), then give it
+  // a moment to be inside the search.
+  auto handles_sigint = [pid] {
+    std::ifstream st("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(st, line);)
+      if (line.rfind("SigCgt:", 0) == 0) return ((std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1u) != 0;
+    return false;
+  };
+  for (int k = 0; k < 500 && !handles_sigint(); ++k) ::usleep(20000);
+  ::usleep(300000);
   ::kill(pid, SIGINT);
   int status = 0;
   // A generous bound for the sanitizer build (the release build stops within 0.1 s); without the
