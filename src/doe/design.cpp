@@ -14,6 +14,7 @@ const char* to_string(DesignKind k) {
     case DesignKind::kFactorial: return "factorial";
     case DesignKind::kBoxBehnken: return "box_behnken";
     case DesignKind::kCentralComposite: return "central_composite";
+    case DesignKind::kPlackettBurman: return "plackett_burman";
   }
   return "?";
 }

@@ -11,7 +11,7 @@
 
 namespace tdk::doe {
 
-enum class DesignKind { kOrthogonalArray, kFactorial, kBoxBehnken, kCentralComposite };
+enum class DesignKind { kOrthogonalArray, kFactorial, kBoxBehnken, kCentralComposite, kPlackettBurman };
 const char* to_string(DesignKind k);
 
 struct Design {
