@@ -10,6 +10,7 @@ option(TDK_WERROR "Treat warnings as errors" OFF)
 option(TDK_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TDK_BUILD_TESTS "Build the test suite" ON)
 option(TDK_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
+option(TDK_WITH_MPI "tdk sweep --mpi with OpenMPI, when found" ON)
 option(TDK_NATIVE "Add -march=native (benchmarks only; the default build is portable)" OFF)
 
 include(cmake/TdkWarnings.cmake)

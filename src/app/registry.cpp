@@ -20,6 +20,7 @@ const std::vector<Capability>& registry() {
       make_dem_capability(),
       make_planetary_capability(),
       make_feed_capability(),
+      make_sweep_capability(),
   };
   return r;
 }

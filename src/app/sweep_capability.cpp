@@ -1,0 +1,318 @@
+// The `sweep` capability: any study as a sweep over a design of experiments, run in worker
+// processes (`-j N`) or across MPI ranks (`--mpi`), then collected into one table and analysed.
+#include <unistd.h>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "capabilities.hpp"
+#include "tdk/doe/regression.hpp"
+#include "tdk/doe/screening.hpp"
+#include "tdk/io/atomic_file.hpp"
+#include "tdk/io/csv.hpp"
+#include "tdk/io/output.hpp"
+#include "tdk/plot/figure.hpp"
+#include "tdk/sweep/runner.hpp"
+
+namespace tdk::app {
+
+namespace {
+
+using nlohmann::json;
+
+struct Loaded {
+  sweep::Plan plan;
+  std::vector<sweep::RunSpec> runs;
+  std::filesystem::path out;
+};
+
+Loaded load(const Invocation& inv) {
+  if (!inv.study) throw InputError(Problem{"", 0, 0, "", "a sweep needs its plan file", "tdk sweep run PLAN.toml"});
+  Loaded l;
+  l.plan = sweep::load_plan(*inv.study, inv.overrides);
+  // The command must name a registered verb that reads a study; a sweep of sweeps is refused.
+  const Capability* c = find_capability(l.plan.noun);
+  const Verb* v = c ? find_verb(*c, l.plan.verb) : nullptr;
+  if (!v || !v->takes_study || l.plan.noun == "sweep")
+    throw InputError(Problem{l.plan.file, 0, 0, "sweep.command",
+                             fmt::format("'{} {}' is not a verb that runs a study", l.plan.noun, l.plan.verb),
+                             "e.g. \"feed simulate\", \"dem run\", \"cam run\""});
+  l.runs = sweep::expand(l.plan);
+  l.out = inv.out_dir;
+  return l;
+}
+
+sweep::LaunchOptions launch_options(const Invocation& inv, const sweep::Plan& plan) {
+  sweep::LaunchOptions o;
+  std::error_code ec;
+  o.executable = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw RuntimeError(fmt::format("cannot find the tdk executable (/proc/self/exe): {}", ec.message()));
+  o.workers = inv.run.threads;
+  o.retry_failed = inv.option("retry_failed").has_value();
+  // A verb that continues from a checkpoint lets an interrupted run resume where it stopped.
+  if (const Capability* c = find_capability(plan.noun))
+    if (const Verb* v = find_verb(*c, plan.verb))
+      for (const auto& f : v->flags)
+        if (f.name == "restart") {
+          o.resume_flag = "restart";
+          o.resume_file = "checkpoint.bin";
+        }
+  return o;
+}
+
+json summary_json(const sweep::SweepSummary& s) {
+  json runs = json::array();
+  for (const auto& r : s.runs)
+    runs.push_back({{"index", r.index + 1},
+                    {"id", r.id},
+                    {"state", sweep::to_string(r.state)},
+                    {"exit_code", r.exit_code},
+                    {"message", r.message},
+                    {"wall_s", r.wall_s},
+                    {"attempts", r.attempts}});
+  return {{"status", to_string(s.summary.status)},
+          {"message", s.summary.message},
+          {"total", s.total},
+          {"done", s.done},
+          {"failed", s.failed},
+          {"pending", s.pending},
+          {"started", s.started},
+          {"runs_wall_s", s.runs_wall_s},
+          {"runs", runs}};
+}
+
+std::string failures_text(const sweep::SweepSummary& s) {
+  std::string t;
+  for (const auto& r : s.runs)
+    if (r.state == sweep::RunState::kFailed) t += fmt::format("  run {} ({}): {}\n", r.index + 1, r.id, r.message);
+  return t;
+}
+
+VerbResult run_sweep(const Invocation& inv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Loaded l = load(inv);
+  const bool mpi = inv.option("mpi").has_value();
+  if (mpi && !sweep::mpi_available())
+    throw InputError(Problem{l.plan.file, 0, 0, "--mpi", "this tdk was built without MPI",
+                             "install OpenMPI (./dev deps) and rebuild, or run with -j N"});
+  const auto launch = launch_options(inv, l.plan);
+  if (sweep::mpi_rank() == 0) sweep::claim_output(l.out, l.plan, l.runs);
+  sweep::SweepSummary s = mpi ? sweep::run_mpi(l.plan, l.runs, l.out, launch, inv.run)
+                              : sweep::run_local(l.plan, l.runs, l.out, launch, inv.run);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  VerbResult r;
+  if (mpi && sweep::mpi_rank() != 0) return r;  // a worker rank: rank 0 reports
+  if (s.summary.status == Status::kCancelled) throw Cancelled();
+  r.json = summary_json(s);
+  r.json["wall_s"] = wall;
+  r.json["overhead_fraction"] =
+      s.runs_wall_s > 0 ? std::max(0.0, wall * launch.workers - s.runs_wall_s) / (wall * launch.workers) : 0.0;
+  r.text = fmt::format("sweep {}: {} runs of `{} {}`: {} done, {} failed, {} pending ({} run now, {:.1f} s)\n{}",
+                       l.plan.file, s.total, l.plan.noun, l.plan.verb, s.done, s.failed, s.pending, s.started, wall,
+                       failures_text(s));
+  r.exit_code = s.failed > 0 || s.pending > 0 ? 3 : 0;
+  r.section = report::Section("sweep-run", "Sweep: " + l.plan.noun + " " + l.plan.verb);
+  r.section.paragraph(r.text);
+  io::OutputDir out(l.out, {.bom = inv.bom});
+  out.write_json("summary.json", r.json);
+  r.files = out.files();
+  return r;
+}
+
+VerbResult run_status(const Invocation& inv) {
+  Loaded l = load(inv);
+  const sweep::SweepSummary s = sweep::status(l.out, l.runs);
+  const double mean = s.done > 0 ? s.runs_wall_s / s.done : 0.0;
+  const double eta = mean * s.pending / std::max(1, inv.run.threads);
+  VerbResult r;
+  r.json = summary_json(s);
+  r.json["eta_s"] = eta;
+  r.text = fmt::format(
+      "{}: {} runs: {} done, {} failed, {} pending{}\n{}", l.plan.file, s.total, s.done, s.failed, s.pending,
+      s.done > 0 && s.pending > 0 ? fmt::format("; about {:.0f} s left at -j {}", eta, inv.run.threads) : "",
+      failures_text(s));
+  return r;
+}
+
+// The analysis a design calls for: screening effects for Plackett-Burman, `tdk doe analyze`
+// (regression or range analysis) for the others.
+void analyse(const Invocation& inv, const Loaded& l, const sweep::Collected& c, VerbResult& r) {
+  const auto& plan = l.plan;
+  const std::size_t k = plan.factors.size();
+  if (plan.design_kind == "csv" || c.done_rows.empty()) return;
+  const auto& cols = c.table.columns();
+  auto num = [&](int row, std::size_t col) {
+    return std::get<double>(c.table.rows()[static_cast<std::size_t>(row)][col]);
+  };
+  const std::size_t first_coded = 6, first_resp = 6 + 2 * k;
+  if (plan.design_kind == "plackett_burman") {
+    const doe::Design d = doe::make_design(plan.design);
+    if (static_cast<int>(c.done_rows.size()) != d.rows() * plan.replicates) {
+      r.section.note("some runs are missing: no screening analysis");
+      return;
+    }
+    io::OutputDir out(l.out / "analysis", {.bom = inv.bom});
+    std::vector<std::string> names;
+    for (const auto& f : plan.factors) names.push_back(f.name);
+    for (std::size_t q = 0; q < plan.responses.size(); ++q) {
+      // Each replicate row carries its design row's coded values; dummies come from the design.
+      Eigen::MatrixXd x(static_cast<Eigen::Index>(c.done_rows.size()), d.cols());
+      Eigen::VectorXd y(x.rows());
+      for (Eigen::Index i = 0; i < x.rows(); ++i) {
+        const int row = c.done_rows[static_cast<std::size_t>(i)];
+        const int std_order = static_cast<int>(std::get<long long>(c.table.rows()[static_cast<std::size_t>(row)][1]));
+        x.row(i) = d.coded.row(std_order - 1);
+        y(i) = num(row, first_resp + q);
+      }
+      const doe::ScreeningAnalysis a = doe::screening_effects(x, y, names);
+      Table t({"term", "effect", "coefficient", "t", "p", "rank", "dummy"});
+      std::vector<std::string> cat;
+      std::vector<double> tv;
+      for (const auto& e : a.effects) {
+        t.add_row({e.name, e.effect, e.coefficient, e.t, e.p, static_cast<long long>(e.rank),
+                   std::string(e.dummy ? "yes" : "no")});
+        if (!e.dummy) {
+          cat.push_back(e.name);
+          tv.push_back(std::abs(e.t));
+        }
+      }
+      const std::string resp = cols[first_resp + q];
+      out.write_csv("effects_" + resp + ".csv", t);
+      // Pareto chart: |t| of each factor, largest first, against the two-sided 5 % critical t.
+      std::vector<std::size_t> ord(cat.size());
+      for (std::size_t i = 0; i < ord.size(); ++i) ord[i] = i;
+      std::stable_sort(ord.begin(), ord.end(), [&](std::size_t i, std::size_t j) { return tv[i] > tv[j]; });
+      std::vector<std::string> cs;
+      std::vector<double> vs;
+      for (auto i : ord) {
+        cs.push_back(cat[i]);
+        vs.push_back(std::isfinite(tv[i]) ? tv[i] : 0.0);
+      }
+      plot::Figure f;
+      f.title = fmt::format("Pareto chart of effects on {} ({} error, df {:g})", resp, a.error_method, a.df);
+      f.ylabel = "|t| of the effect";
+      f.bar(cs, vs, "|t|");
+      if (a.df > 0) f.hline(doe::t_quantile(0.975, a.df), "t(0.975) critical");
+      out.write_svg("pareto_" + resp + ".svg", f.svg(), inv.png);
+      r.section.table(t, "screening effects on " + resp + " (Plackett-Burman)");
+      r.section.figure(f.svg(), "Pareto chart of the screening effects on " + resp);
+      r.json["screening"][resp] = t.to_json();
+    }
+    for (const auto& f : out.files()) r.files.push_back("analysis/" + f);
+    return;
+  }
+  // Other designs: the done runs as a data file and a `tdk doe analyze` study, analysed in place.
+  std::vector<std::string> dcols;
+  for (std::size_t i = 0; i < k; ++i) dcols.push_back(plan.factors[i].name);
+  for (std::size_t q = 0; q < plan.responses.size(); ++q) dcols.push_back(cols[first_resp + q]);
+  Table data(dcols);
+  const bool oa = plan.design_kind.size() > 1 && plan.design_kind[0] == 'L';
+  for (int row : c.done_rows) {
+    std::vector<Cell> cells;
+    for (std::size_t i = 0; i < k; ++i) {
+      if (oa) {  // range analysis takes levels 1..s
+        const double coded = num(row, first_coded + i);
+        const doe::Design d = doe::make_design(plan.design);
+        const int s = d.levels[i];
+        cells.emplace_back(static_cast<long long>(std::lround((coded + 1) * (s - 1) / 2.0)) + 1);
+      } else {
+        cells.emplace_back(num(row, first_coded + i));
+      }
+    }
+    for (std::size_t q = 0; q < plan.responses.size(); ++q) cells.emplace_back(num(row, first_resp + q));
+    data.add_row(std::move(cells));
+  }
+  const auto dir = l.out / "analysis";
+  io::write_csv(dir / "data.csv", data);
+  auto list = [](const std::vector<std::string>& v) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json(v[i]).dump();
+    return s + "]";
+  };
+  std::vector<std::string> fnames, units, resps;
+  std::string low = "[", high = "[";
+  for (std::size_t i = 0; i < k; ++i) {
+    fnames.push_back(plan.factors[i].name);
+    units.push_back(plan.factors[i].unit);
+    low += fmt::format("{}{}", i ? ", " : "", sweep::value_text(plan.factors[i].low, false));
+    high += fmt::format("{}{}", i ? ", " : "", sweep::value_text(plan.factors[i].high, false));
+  }
+  for (std::size_t q = 0; q < plan.responses.size(); ++q) resps.push_back(cols[first_resp + q]);
+  const bool quadratic = plan.design_kind == "box_behnken" || plan.design_kind == "ccd";
+  std::string study = fmt::format(
+      "# Written by `tdk sweep collect`: the done runs of {} analysed by `tdk doe analyze`.\n"
+      "title = {}\nmethod = \"{}\"\ndata = \"data.csv\"\nfactors = {}\nunits = {}\nresponses = {}\n",
+      plan.file, json("Sweep of " + plan.noun + " " + plan.verb).dump(), oa ? "range" : "regression", list(fnames),
+      list(units), list(resps));
+  if (!oa)
+    study += fmt::format("coded = true\nlow = {}]\nhigh = {}]\nmodel = \"{}\"\n", low, high,
+                         quadratic ? "quadratic" : "linear");
+  io::write_file_atomic(dir / "analyze.toml", study);
+  Invocation a = inv;
+  a.study = dir / "analyze.toml";
+  a.overrides.clear();
+  a.options.clear();
+  a.out_dir = dir;
+  VerbResult ar = run_verb("doe", "analyze", a);
+  r.json["analysis"] = ar.json;
+  r.text += ar.text;
+  for (const auto& f : ar.files) r.files.push_back("analysis/" + f);
+  r.section = std::move(ar.section);
+}
+
+VerbResult run_collect(const Invocation& inv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Loaded l = load(inv);
+  const sweep::Collected c = sweep::collect(l.plan, l.runs, l.out);
+  VerbResult r;
+  io::OutputDir out(l.out, {.bom = inv.bom});
+  out.write_csv("results.csv", c.table);
+  r.json = {{"runs", c.table.size()},
+            {"complete", c.done_rows.size()},
+            {"missing_responses", c.missing},
+            {"results", c.table.to_json()}};
+  out.write_json("collect.json", r.json);
+  r.text = fmt::format("{}: {} runs, {} complete{}; results.csv\n", l.plan.file, c.table.size(), c.done_rows.size(),
+                       c.missing ? fmt::format(", {} missing a response", c.missing) : "");
+  r.section = report::Section("sweep-collect", "Sweep results: " + l.plan.noun + " " + l.plan.verb);
+  analyse(inv, l, c, r);
+  r.section.table(c.table, "every run of the sweep (failed runs are listed and left out of the analysis)");
+  for (const auto& f : out.files()) r.files.push_back(f);
+  r.exit_code = static_cast<std::size_t>(c.done_rows.size()) == c.table.size() ? 0 : 3;
+  (void)t0;
+  return r;
+}
+
+FlagSpec option_flag(std::string name, std::string help, bool is_switch) {
+  FlagSpec f;
+  f.name = std::move(name);
+  f.help = std::move(help);
+  f.study_key = false;
+  f.is_switch = is_switch;
+  return f;
+}
+
+}  // namespace
+
+Capability make_sweep_capability() {
+  Capability c;
+  c.name = "sweep";
+  c.help =
+      "Run any study as a sweep over a design of experiments, on all cores (-j N) or across MPI ranks (--mpi); "
+      "resumable; collected into one table and analysed";
+  c.report_title = "Sweeps";
+  c.verbs.push_back(Verb{"run",
+                         "Run every pending run of a plan (-j N worker processes, or --mpi under mpirun)",
+                         {option_flag("mpi", "Run across the ranks of mpirun (rank 0 hands out runs)", true),
+                          option_flag("retry_failed", "Rerun runs that failed earlier", true)},
+                         run_sweep});
+  c.verbs.push_back(Verb{"status", "Runs done, failed and pending, and the time left", {}, run_status});
+  c.verbs.push_back(Verb{"collect",
+                         "The results table (CSV with units) and its analysis (screening or tdk doe analyze)",
+                         {},
+                         run_collect});
+  return c;
+}
+
+}  // namespace tdk::app
