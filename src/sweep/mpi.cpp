@@ -72,13 +72,16 @@ SweepSummary worker(const Plan& plan, const std::vector<RunSpec>& runs, const st
 
 bool mpi_available() { return true; }
 
+namespace {
+int g_rank = 0;  // this process's rank, kept past MPI_Finalize
+}  // namespace
+
 int mpi_rank() {
-  int ok = 0;
+  int ok = 0, done = 0;
   MPI_Initialized(&ok);
-  if (!ok) return 0;
-  int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
-  return r;
+  MPI_Finalized(&done);
+  if (ok && !done) MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
+  return g_rank;
 }
 
 SweepSummary run_mpi(const Plan& plan, const std::vector<RunSpec>& runs, const std::filesystem::path& out,
@@ -87,6 +90,7 @@ SweepSummary run_mpi(const Plan& plan, const std::vector<RunSpec>& runs, const s
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
+  g_rank = rank;
   if (rank != 0) {
     SweepSummary s = worker(plan, runs, out, launch, opt);
     if (s.summary.status != Status::kCancelled) MPI_Finalize();

@@ -71,9 +71,9 @@ std::optional<Ended> Pool::wait_any(int wait_ms) {
       const double age = std::chrono::duration<double>(now - it->start).count();
       if (it->timeout_s > 0 && age > it->timeout_s && !it->timed_out) {
         it->timed_out = true;
-        kill(it->pid, SIGTERM);
+        kill(-it->pid, SIGTERM);
       } else if (it->timeout_s > 0 && age > it->timeout_s + 10.0) {
-        kill(it->pid, SIGKILL);
+        kill(-it->pid, SIGKILL);
       }
     }
     if (children_.empty() || std::chrono::steady_clock::now() >= until) return std::nullopt;
@@ -84,7 +84,7 @@ std::optional<Ended> Pool::wait_any(int wait_ms) {
 void Pool::signal_all(int sig) {
   for (auto& c : children_) {
     c.interrupted = true;
-    kill(c.pid, sig);
+    kill(-c.pid, sig);  // the child's whole process group (a wrapper script and what it started)
   }
 }
 
