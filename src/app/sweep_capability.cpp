@@ -301,7 +301,9 @@ Capability make_sweep_capability() {
   c.help =
       "Run any study as a sweep over a design of experiments, on all cores (-j N) or across MPI ranks (--mpi); "
       "resumable; collected into one table and analysed";
-  c.report_title = "Sweeps";
+  c.report_title = "Sweeps: the feeding-device paper's Box-Behnken experiment as 17 runs of the feeding line";
+  c.demo = {DemoStudy{"run", "sweep_seed003_bbd.toml", "sweep_seed003_bbd"},
+            DemoStudy{"collect", "sweep_seed003_bbd.toml", "sweep_seed003_bbd"}};
   c.verbs.push_back(Verb{"run",
                          "Run every pending run of a plan (-j N worker processes, or --mpi under mpirun)",
                          {option_flag("mpi", "Run across the ranks of mpirun (rank 0 hands out runs)", true),

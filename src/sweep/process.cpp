@@ -77,7 +77,7 @@ std::optional<Ended> Pool::wait_any(int wait_ms) {
       }
     }
     if (children_.empty() || std::chrono::steady_clock::now() >= until) return std::nullopt;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
   }
 }
 
