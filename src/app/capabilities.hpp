@@ -12,4 +12,6 @@ Capability make_needle_capability();
 Capability make_feed_capability();
 Capability make_dem_capability();
 Capability make_sweep_capability();
+/// `calibrate`, the staged parameter calibration (offered by `dem` and `sweep`).
+Verb calibrate_verb();
 }  // namespace tdk::app

@@ -560,6 +560,7 @@ Capability make_dem_capability() {
                           FlagSpec{"bed", "Bed CSV (default ../shared/bench/settled_bed_20k.csv)", "", false, false, "FILE"},
                           FlagSpec{"tile", "Lay N x N copies of the bed side by side (N = 7: 980,000 spheres)", "", false, false, "N"}},
                          bench_dem, false});
+  c.verbs.push_back(calibrate_verb());
   // --quick: the first 0.1 s of the 0.6 s settling run.
   c.demo = {DemoStudy{"run", "dem_settle.toml", "dem_settle", {{"dem.duration_s", "0.1"}}},
             DemoStudy{"run", "dem_root_pull.toml", "dem_root_pull"}};

@@ -13,6 +13,7 @@
 #include "tdk/io/csv.hpp"
 #include "tdk/io/output.hpp"
 #include "tdk/plot/figure.hpp"
+#include "tdk/sweep/calibrate.hpp"
 #include "tdk/sweep/runner.hpp"
 
 namespace tdk::app {
@@ -284,6 +285,112 @@ VerbResult run_collect(const Invocation& inv) {
   return r;
 }
 
+// `calibrate`: the staged calibration, written the way a calibration paper lays it out: the
+// screening effects (Pareto charts), the descent path, the response surfaces, the optimum and its
+// verification against the targets.
+VerbResult run_calibrate(const Invocation& inv) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!inv.study) throw InputError(Problem{"", 0, 0, "", "a calibration needs its file", "tdk dem calibrate CALIBRATION.toml"});
+  const sweep::CalibrationPlan plan = sweep::load_calibration(*inv.study, inv.overrides);
+  const Capability* cap = find_capability(plan.noun);
+  const Verb* v = cap ? find_verb(*cap, plan.verb) : nullptr;
+  if (!v || !v->takes_study)
+    throw InputError(Problem{plan.file, 0, 0, "calibrate.command",
+                             fmt::format("'{} {}' is not a verb that runs a study", plan.noun, plan.verb), "e.g. \"dem run\""});
+  sweep::Plan probe;
+  probe.noun = plan.noun;
+  probe.verb = plan.verb;
+  const auto launch = launch_options(inv, probe);
+  const sweep::CalibrationResult res = sweep::calibrate(plan, inv.out_dir, launch, inv.run);
+  VerbResult r;
+  io::OutputDir out(inv.out_dir, {.bom = inv.bom});
+  r.section = report::Section("dem-calibrate", "Calibration: " + plan.file);
+  const std::size_t np = plan.parameters.size(), nt = plan.targets.size();
+
+  // Screening: effects of every parameter on every target, and which went on.
+  Table eff({"target", "parameter", "effect", "effect_per_uncertainty", "t", "p", "selected"});
+  for (std::size_t k = 0; k < nt; ++k) {
+    const auto& a = res.screening[k];
+    std::vector<std::string> cat;
+    std::vector<double> val;
+    for (std::size_t i = 0; i < np; ++i) {
+      const auto& e = a.effects[i];
+      const bool sel = std::find(res.selected.begin(), res.selected.end(), static_cast<int>(i)) != res.selected.end();
+      eff.add_row({plan.targets[k].name, e.name, e.effect, e.effect / plan.targets[k].uncertainty, e.t, e.p,
+                   std::string(sel ? "yes" : "no")});
+      cat.push_back(e.name);
+      val.push_back(std::isfinite(e.t) ? std::abs(e.t) : 0.0);
+    }
+    plot::Figure f;
+    f.title = fmt::format("Screening: |t| of each parameter's effect on {} (Plackett-Burman)", plan.targets[k].name);
+    f.ylabel = "|t|";
+    f.bar(cat, val, "|t|");
+    if (a.df > 0) f.hline(doe::t_quantile(1 - plan.screen_alpha / 2, a.df), fmt::format("critical t, α = {:g}", plan.screen_alpha));
+    out.write_svg("screening_" + plan.targets[k].name + ".svg", f.svg(), inv.png);
+    r.section.figure(f.svg(), "Pareto chart of the screening effects on " + plan.targets[k].name);
+  }
+  out.write_csv("screening_effects.csv", eff);
+  r.section.table(eff, "screening effects (a parameter goes on when p < screen_alpha for some target)");
+
+  // Descent path: the misfit at each step.
+  Table path({"step", "misfit_J"});
+  std::vector<double> sx, sj;
+  for (std::size_t i = 0; i < res.misfit_path.size(); ++i) {
+    path.add_row({static_cast<long long>(i), res.misfit_path[i]});
+    sx.push_back(static_cast<double>(i));
+    sj.push_back(res.misfit_path[i]);
+  }
+  out.write_csv("descent.csv", path);
+  plot::Figure fp;
+  fp.title = "Steepest descent of the misfit J = Σ((y − target)/u)²";
+  fp.xlabel = "step (half a parameter range each)";
+  fp.ylabel = "J";
+  fp.line(sx, sj, "J");
+  out.write_svg("descent.svg", fp.svg(), inv.png);
+  r.section.figure(fp.svg(), fmt::format("Descent path: best at step {}", res.best_step));
+
+  // The optimum and its verification.
+  Table par({"parameter", "unit", "low", "high", "selected", "calibrated"});
+  for (std::size_t i = 0; i < np; ++i) {
+    const bool sel = std::find(res.selected.begin(), res.selected.end(), static_cast<int>(i)) != res.selected.end();
+    par.add_row({plan.parameters[i].name, plan.parameters[i].unit, plan.parameters[i].low, plan.parameters[i].high,
+                 std::string(sel ? "yes" : "no (held at its centre: the test does not resolve it)"), res.optimum[i]});
+  }
+  Table tg({"target", "unit", "value", "uncertainty", "predicted", "verified_mean", "verified_sd", "error_percent", "within"});
+  for (std::size_t k = 0; k < nt; ++k) {
+    const auto& t = plan.targets[k];
+    tg.add_row({t.name, t.unit, t.value, t.uncertainty, res.predicted[k], res.verified_mean[k], res.verified_sd[k],
+                100 * (res.verified_mean[k] - t.value) / t.value, std::string(res.within[k] ? "yes" : "no")});
+  }
+  out.write_csv("parameters.csv", par);
+  out.write_csv("targets.csv", tg);
+  r.section.table(par, "calibrated parameters");
+  r.section.table(tg, "targets: the model's prediction at the optimum and the verification runs");
+  for (std::size_t k = 0; k < nt; ++k) {
+    const auto& m = res.models[k];
+    r.section.paragraph(fmt::format("{}: {} (R² {:.4f}, adjusted {:.4f})", m.response, m.equation_actual, m.fit.r2, m.fit.adj_r2));
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.json = {{"status", to_string(res.summary.status)}, {"message", res.summary.message}, {"runs", res.summary.iterations},
+            {"wall_s", wall}, {"desirability", res.desirability}, {"best_descent_step", res.best_step},
+            {"misfit_path", res.misfit_path}, {"parameters", par.to_json()}, {"targets", tg.to_json()},
+            {"screening", eff.to_json()}, {"warnings", res.summary.warnings}};
+  out.write_json("summary.json", r.json);
+  r.files = out.files();
+  std::string tl;
+  for (std::size_t k = 0; k < nt; ++k)
+    tl += fmt::format("  {} {:.4g} ± {:.2g} {} (target {:.4g} ± {:.2g}): {}\n", plan.targets[k].name, res.verified_mean[k],
+                      res.verified_sd[k], plan.targets[k].unit, plan.targets[k].value, plan.targets[k].uncertainty,
+                      res.within[k] ? "within" : "OUTSIDE");
+  std::string pl;
+  for (std::size_t i = 0; i < np; ++i) pl += fmt::format("{}{} = {:.4g}", i ? ", " : "", plan.parameters[i].name, res.optimum[i]);
+  r.text = fmt::format("calibration {}: {} ({} runs, {:.0f} s)\n  parameters: {}\n{}", plan.file, res.summary.message,
+                       res.summary.iterations, wall, pl, tl);
+  r.section.paragraph(r.text);
+  r.exit_code = res.summary.ok() ? 0 : 3;
+  return r;
+}
+
 FlagSpec option_flag(std::string name, std::string help, bool is_switch) {
   FlagSpec f;
   f.name = std::move(name);
@@ -294,6 +401,14 @@ FlagSpec option_flag(std::string name, std::string help, bool is_switch) {
 }
 
 }  // namespace
+
+Verb calibrate_verb() {
+  return Verb{"calibrate",
+              "Calibrate a simulation's parameters to measured targets: Plackett-Burman screening, steepest descent, "
+              "response surface, desirability optimum, verification runs",
+              {},
+              run_calibrate};
+}
 
 Capability make_sweep_capability() {
   Capability c;
@@ -310,6 +425,7 @@ Capability make_sweep_capability() {
                           option_flag("retry_failed", "Rerun runs that failed earlier", true)},
                          run_sweep});
   c.verbs.push_back(Verb{"status", "Runs done, failed and pending, and the time left", {}, run_status});
+  c.verbs.push_back(calibrate_verb());
   c.verbs.push_back(Verb{"collect",
                          "The results table (CSV with units) and its analysis (screening or tdk doe analyze)",
                          {},

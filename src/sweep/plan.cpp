@@ -205,16 +205,30 @@ namespace {
 void design_rows(const Plan& p, std::vector<std::vector<double>>& coded, std::vector<std::vector<double>>& actual) {
   const std::size_t k = p.factors.size();
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  // Explicit points (a CSV of actual values, or rows a program built): coded from the factor ranges.
+  auto add_point = [&](std::vector<double> a) {
+    std::vector<double> c(k, nan);
+    for (std::size_t i = 0; i < k; ++i) {
+      const double half = 0.5 * (p.factors[i].high - p.factors[i].low);
+      if (half > 0) c[i] = (a[i] - 0.5 * (p.factors[i].high + p.factors[i].low)) / half;
+    }
+    coded.push_back(std::move(c));
+    actual.push_back(std::move(a));
+  };
   if (p.design_kind == "csv") {
     const io::CsvData c = io::read_csv(p.runs_csv);
     std::vector<std::vector<double>> cols;
     for (const auto& f : p.factors) cols.push_back(c.numbers(f.name));
-    for (std::size_t r = 0; r < c.rows.size(); ++r) {
+    const std::size_t n = cols.empty() ? 0 : cols.front().size();
+    for (std::size_t r = 0; r < n; ++r) {
       std::vector<double> a(k);
       for (std::size_t i = 0; i < k; ++i) a[i] = cols[i][r];
-      coded.emplace_back(k, nan);
-      actual.push_back(std::move(a));
+      add_point(std::move(a));
     }
+    return;
+  }
+  if (p.design_kind == "points") {
+    for (const auto& row : p.points) add_point(row);
     return;
   }
   const doe::Design d = doe::make_design(p.design);

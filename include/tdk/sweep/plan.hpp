@@ -53,6 +53,8 @@ struct Plan {
   std::string design_kind;           ///< a doe design kind, or "csv"
   doe::DesignChoice design;          ///< when design_kind != "csv"
   std::filesystem::path runs_csv;  ///< when design_kind == "csv": one row per run, a column per factor (actual values)
+  /// when design_kind == "points" (runs built by a program): actual values, a row per run.
+  std::vector<std::vector<double>> points;
   std::vector<Factor> factors;
   std::vector<Response> responses;
   io::Overrides fixed;      ///< [set]: keys every run overrides alike
