@@ -50,7 +50,7 @@ sweep::LaunchOptions launch_options(const Invocation& inv, const sweep::Plan& pl
   o.executable = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw RuntimeError(fmt::format("cannot find the tdk executable (/proc/self/exe): {}", ec.message()));
   o.workers = inv.run.threads;
-  o.retry_failed = inv.option("retry_failed").has_value();
+  o.retry_failed = is_on(inv, "retry_failed");
   // A verb that continues from a checkpoint lets an interrupted run resume where it stopped.
   if (const Capability* c = find_capability(plan.noun))
     if (const Verb* v = find_verb(*c, plan.verb))
@@ -93,7 +93,7 @@ std::string failures_text(const sweep::SweepSummary& s) {
 VerbResult run_sweep(const Invocation& inv) {
   const auto t0 = std::chrono::steady_clock::now();
   Loaded l = load(inv);
-  const bool mpi = inv.option("mpi").has_value();
+  const bool mpi = is_on(inv, "mpi");
   if (mpi && !sweep::mpi_available())
     throw InputError(Problem{l.plan.file, 0, 0, "--mpi", "this tdk was built without MPI",
                              "install OpenMPI (./dev deps) and rebuild, or run with -j N"});
@@ -391,23 +391,23 @@ VerbResult run_calibrate(const Invocation& inv) {
   return r;
 }
 
-FlagSpec option_flag(std::string name, std::string help, bool is_switch) {
-  FlagSpec f;
-  f.name = std::move(name);
-  f.help = std::move(help);
-  f.study_key = false;
-  f.is_switch = is_switch;
+// A yes/no option that is no study key: `--mpi` alone is true.
+Flag option_switch(std::string name, std::string help) {
+  Flag f = option_flag(std::move(name), std::move(help));
+  f.kind = Flag::Kind::kSwitch;
   return f;
 }
+
+bool is_on(const Invocation& inv, const std::string& name) { return inv.option(name).value_or("false") == "true"; }
 
 }  // namespace
 
 Verb calibrate_verb() {
-  return Verb{"calibrate",
-              "Calibrate a simulation's parameters to measured targets: Plackett-Burman screening, steepest descent, "
-              "response surface, desirability optimum, verification runs",
-              {},
-              run_calibrate};
+  return Verb{.name = "calibrate",
+              .help = "Calibrate a simulation's parameters to measured targets: Plackett-Burman screening, steepest "
+                      "descent, response surface, desirability optimum, verification runs",
+              .run = run_calibrate,
+              .shared_output = true};
 }
 
 Capability make_sweep_capability() {
@@ -419,17 +419,19 @@ Capability make_sweep_capability() {
   c.report_title = "Sweeps: the feeding-device paper's Box-Behnken experiment as 17 runs of the feeding line";
   c.demo = {DemoStudy{"run", "sweep_seed003_bbd.toml", "sweep_seed003_bbd"},
             DemoStudy{"collect", "sweep_seed003_bbd.toml", "sweep_seed003_bbd"}};
-  c.verbs.push_back(Verb{"run",
-                         "Run every pending run of a plan (-j N worker processes, or --mpi under mpirun)",
-                         {option_flag("mpi", "Run across the ranks of mpirun (rank 0 hands out runs)", true),
-                          option_flag("retry_failed", "Rerun runs that failed earlier", true)},
-                         run_sweep});
-  c.verbs.push_back(Verb{"status", "Runs done, failed and pending, and the time left", {}, run_status});
+  c.verbs.push_back(Verb{.name = "run",
+                         .help = "Run every pending run of a plan (-j N worker processes, or --mpi under mpirun)",
+                         .flags = {option_switch("mpi", "Run across the ranks of mpirun (rank 0 hands out runs)"),
+                                   option_switch("retry_failed", "Rerun runs that failed earlier")},
+                         .run = run_sweep,
+                         .shared_output = true});
+  c.verbs.push_back(Verb{.name = "status", .help = "Runs done, failed and pending, and the time left", .run = run_status,
+                         .shared_output = true});
   c.verbs.push_back(calibrate_verb());
-  c.verbs.push_back(Verb{"collect",
-                         "The results table (CSV with units) and its analysis (screening or tdk doe analyze)",
-                         {},
-                         run_collect});
+  c.verbs.push_back(Verb{.name = "collect",
+                         .help = "The results table (CSV with units) and its analysis (screening or tdk doe analyze)",
+                         .run = run_collect,
+                         .shared_output = true});
   return c;
 }
 

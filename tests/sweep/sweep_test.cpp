@@ -18,12 +18,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/io/csv.hpp"
 #include "tdk/sweep/runner.hpp"
-
-extern char** environ;
 
 namespace tdk::sweep {
 namespace {
@@ -60,24 +59,12 @@ fs::path write_plan(const fs::path& dir, const std::string& text, const std::str
   return dir / name;
 }
 
-// Runs the tdk command with an argument vector (no shell); returns its exit code.
+// Runs the tdk command (the shared runner: an argument vector, no shell); returns its exit code and
+// writes its stdout to `log` when one is given.
 int tdk(const std::vector<std::string>& args, const fs::path& log = {}) {
-  std::vector<std::string> a = {TDK_CLI_PATH};
-  a.insert(a.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  const std::string out = log.empty() ? "/dev/null" : log.string();
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = -1;
-  if (posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ) != 0) return -1;
-  posix_spawn_file_actions_destroy(&fa);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const test::CliRun r = test::run_tdk(args);
+  if (!log.empty()) io::write_file_atomic(log, r.out);
+  return r.rc;
 }
 
 TEST(SweepPlan, RunIdentitiesFollowTheInputNotTheOrder) {
