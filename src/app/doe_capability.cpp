@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
+#include "tdk/doe/catalogue.hpp"
 #include "tdk/doe/study.hpp"
 #include "tdk/io/output.hpp"
 
@@ -22,9 +23,7 @@ VerbResult run_plan(VerbContext& ctx) {
   const Invocation& inv = ctx.inv;
   io::Study& st = ctx.study;
   io::Section root = st.root();
-  std::vector<std::string> allowed = doe::orthogonal_array_names();
-  for (const char* d : {"factorial", "fractional", "box_behnken", "ccd"}) allowed.emplace_back(d);
-  const std::string kind = root.choice("design", allowed);
+  const std::string kind = root.choice("design", doe::design_kinds());
   const auto factors = doe::name_list(root, "factors", std::nullopt);
   const std::size_t k = factors.size();
   const auto units = doe::name_list(root, "units", std::vector<std::string>(k, ""));
@@ -35,6 +34,8 @@ VerbResult run_plan(VerbContext& ctx) {
   const int centre = static_cast<int>(root.integer("centre_points", -1, -1, 1000));
   const std::string ccd_type = root.choice("ccd_type", {"circumscribed", "inscribed", "face_centred"}, "circumscribed");
   const double alpha = root.number("alpha", 0.0, io::Bounds::non_negative());
+  const int pb_runs = static_cast<int>(root.integer("runs", 0, 0, 24));
+  const auto points = root.numbers("points", std::vector<double>{});
   const bool randomize = root.boolean("randomize", true);
   io::Section lv = root.section("levels");
   std::vector<std::vector<double>> levels(k);
@@ -47,15 +48,17 @@ VerbResult run_plan(VerbContext& ctx) {
   // The design.
   doe::Design d;
   try {
-    if (kind == "factorial") d = doe::full_factorial(static_cast<int>(k));
-    else if (kind == "fractional") d = doe::fractional_factorial(static_cast<int>(k - generators.size()), generators);
-    else if (kind == "box_behnken") d = doe::box_behnken(static_cast<int>(k), centre < 0 ? doe::box_behnken_default_centre(static_cast<int>(k)) : centre);
-    else if (kind == "ccd")
-      d = doe::central_composite(static_cast<int>(k),
-                                 ccd_type == "inscribed" ? doe::CcdType::kInscribed
-                                 : ccd_type == "face_centred" ? doe::CcdType::kFaceCentred : doe::CcdType::kCircumscribed,
-                                 alpha, centre < 0 ? 6 : centre);
-    else d = doe::orthogonal_array(kind);
+    doe::DesignChoice choice;
+    choice.kind = kind;
+    choice.factors = static_cast<int>(k);
+    choice.centre_points = centre;
+    choice.ccd_type = ccd_type;
+    choice.alpha = alpha;
+    choice.generators = generators;
+    choice.runs = pb_runs;
+    for (double p : points) choice.points.push_back(static_cast<int>(p));
+    if (kind == "ofat" && choice.points.size() <= 1) choice.points.assign(k, choice.points.empty() ? 5 : choice.points[0]);
+    d = doe::make_design(choice);
   } catch (const std::invalid_argument& e) {
     throw InputError(Problem{st.file(), 0, 0, "design", e.what(), ""});
   }
@@ -102,7 +105,7 @@ Capability make_doe_capability() {
   c.verbs.push_back(Verb{
       .name = "plan",
       .help = "Write a design as a run sheet (standard order, randomised run order, coded and actual levels)",
-      .flags = {key_flag("design", "L4 L8 L9 L12 L16 L16_4 L18 L25 L27 | factorial | fractional | box_behnken | ccd"),
+      .flags = {key_flag("design", "L4 L8 L9 L12 L16 L16_4 L18 L25 L27 | factorial | fractional | box_behnken | ccd | plackett_burman | ofat"),
                 list_flag("factors", "factor names (A,B,C)"),
                 list_flag("units", "unit of each factor's actual values (mm,mm,deg)"),
                 list_flag("low", "actual value of each factor at coded -1 (5,45,80)"),

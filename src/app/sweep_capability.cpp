@@ -22,6 +22,9 @@ namespace {
 
 using nlohmann::json;
 
+// A switch option: `--mpi` alone gives "true".
+bool is_on(const Invocation& inv, const std::string& name) { return inv.option(name).value_or("false") == "true"; }
+
 struct Loaded {
   sweep::Plan plan;
   std::vector<sweep::RunSpec> runs;
@@ -306,6 +309,11 @@ VerbResult run_calibrate(const Invocation& inv) {
   io::OutputDir out(inv.out_dir, {.bom = inv.bom});
   r.section = report::Section("dem-calibrate", "Calibration: " + plan.file);
   const std::size_t np = plan.parameters.size(), nt = plan.targets.size();
+  for (const auto& st : res.stages) {
+    io::OutputDir sd(st.dir, {.bom = inv.bom});
+    sd.write_csv("results.csv", st.data.table);
+    r.files.push_back(st.dir.filename().string() + "/results.csv");
+  }
 
   // Screening: effects of every parameter on every target, and which went on.
   Table eff({"target", "parameter", "effect", "effect_per_uncertainty", "t", "p", "selected"});
@@ -376,7 +384,7 @@ VerbResult run_calibrate(const Invocation& inv) {
             {"misfit_path", res.misfit_path}, {"parameters", par.to_json()}, {"targets", tg.to_json()},
             {"screening", eff.to_json()}, {"warnings", res.summary.warnings}};
   out.write_json("summary.json", r.json);
-  r.files = out.files();
+  for (const auto& f : out.files()) r.files.push_back(f);
   std::string tl;
   for (std::size_t k = 0; k < nt; ++k)
     tl += fmt::format("  {} {:.4g} ± {:.2g} {} (target {:.4g} ± {:.2g}): {}\n", plan.targets[k].name, res.verified_mean[k],
@@ -398,7 +406,6 @@ Flag option_switch(std::string name, std::string help) {
   return f;
 }
 
-bool is_on(const Invocation& inv, const std::string& name) { return inv.option(name).value_or("false") == "true"; }
 
 }  // namespace
 

@@ -170,26 +170,40 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
   CalibrationResult res;
   const std::size_t np = c.parameters.size(), nt = c.targets.size();
 
-  // 1. Screening: Plackett-Burman over every parameter.
+  // 1. Screening: Plackett-Burman over every parameter, plus two runs at the centre (the first-order
+  //    model's mean is not the centre's response where the response curves; the descent starts from
+  //    the measured centre, and the curvature is reported).
+  constexpr int kCentreRuns = 2;
+  doe::DesignChoice pbc;
+  pbc.kind = "plackett_burman";
+  pbc.factors = static_cast<int>(np);
+  const doe::Design pb = doe::make_design(pbc);
   {
     Plan p = stage_plan(c, "screening", c.parameters);
-    p.design_kind = "plackett_burman";
-    p.design.kind = "plackett_burman";
-    p.design.factors = static_cast<int>(np);
+    p.design_kind = "points";
+    for (int r = 0; r < pb.rows(); ++r) {
+      std::vector<double> a(np);
+      for (std::size_t i = 0; i < np; ++i) {
+        const Factor& f = c.parameters[i];
+        a[i] = 0.5 * (f.low + f.high) + 0.5 * (f.high - f.low) * pb.coded(r, static_cast<Eigen::Index>(i));
+      }
+      p.points.push_back(std::move(a));
+    }
+    for (int r = 0; r < kCentreRuns; ++r) p.points.push_back(centres(c.parameters));
     res.stages.push_back(run_stage(std::move(p), "screening", out / "1-screening", launch, opt));
   }
   const Stage& scr = res.stages.back();
-  const doe::Design pb = doe::make_design(scr.plan.design);
-  if (scr.data.done_rows.size() != static_cast<std::size_t>(pb.rows()))
+  if (scr.data.done_rows.size() != static_cast<std::size_t>(pb.rows() + kCentreRuns))
     throw RuntimeError(fmt::format("calibration: {} of {} screening runs failed; see {}",
-                                   pb.rows() - static_cast<int>(scr.data.done_rows.size()), pb.rows(), scr.dir.string()));
-  Eigen::MatrixXd xs, ys;
-  stage_matrices(scr, xs, ys);
-  Eigen::MatrixXd full(xs.rows(), pb.cols());  // dummies from the design rows
-  for (Eigen::Index r = 0; r < xs.rows(); ++r) {
-    const auto& row = scr.data.table.rows()[static_cast<std::size_t>(scr.data.done_rows[static_cast<std::size_t>(r)])];
-    full.row(r) = pb.coded.row(static_cast<Eigen::Index>(std::get<long long>(row[1]) - 1));
-  }
+                                   pb.rows() + kCentreRuns - static_cast<int>(scr.data.done_rows.size()),
+                                   pb.rows() + kCentreRuns, scr.dir.string()));
+  Eigen::MatrixXd xs_all, ys_all;
+  stage_matrices(scr, xs_all, ys_all);
+  // Rows 0..N−1 are the design (std order = row), then the centre runs.
+  const Eigen::MatrixXd ys = ys_all.topRows(pb.rows());
+  res.centre_response.resize(nt);
+  for (std::size_t k = 0; k < nt; ++k) res.centre_response[k] = ys_all.bottomRows(kCentreRuns).col(static_cast<Eigen::Index>(k)).mean();
+  const Eigen::MatrixXd& full = pb.coded;
   std::vector<std::string> pnames;
   for (const auto& f : c.parameters) pnames.push_back(f.name);
   std::vector<double> best_p(np, 1.0), score(np, 0.0);
@@ -221,10 +235,11 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
     for (std::size_t k = 0; k < nt; ++k) {
       const auto& a = res.screening[k];
       const double u2 = c.targets[k].uncertainty * c.targets[k].uncertainty;
-      j0 += (a.mean - c.targets[k].value) * (a.mean - c.targets[k].value) / u2;
+      const double yc = res.centre_response[k];
+      j0 += (yc - c.targets[k].value) * (yc - c.targets[k].value) / u2;
       for (std::size_t s = 0; s < ns; ++s)
         g(static_cast<Eigen::Index>(s)) +=
-            2 * (a.mean - c.targets[k].value) / u2 * a.effects[static_cast<std::size_t>(res.selected[s])].coefficient;
+            2 * (yc - c.targets[k].value) / u2 * a.effects[static_cast<std::size_t>(res.selected[s])].coefficient;
     }
     for (std::size_t s = 0; s < ns; ++s) {
       const Factor& f = c.parameters[static_cast<std::size_t>(res.selected[s])];
@@ -247,26 +262,29 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
         pts.push_back(std::move(a));
       }
     }
-    pts.insert(pts.begin(), centre);  // step 0: the centre, measured
-    Plan p = stage_plan(c, "ascent", c.parameters);
-    p.design_kind = "points";
-    p.points = pts;
-    res.stages.push_back(run_stage(std::move(p), "ascent", out / "2-ascent", launch, opt));
-    const Stage& asc = res.stages.back();
-    res.misfit_path.assign(pts.size(), kNaN);
-    for (int row : asc.data.done_rows) {
-      const auto& cells = asc.data.table.rows()[static_cast<std::size_t>(row)];
-      std::vector<double> y;
-      for (std::size_t k = 0; k < nt; ++k) y.push_back(std::get<double>(cells[6 + 2 * np + k]));
-      res.misfit_path[static_cast<std::size_t>(std::get<long long>(cells[1]) - 1)] = misfit(c.targets, y);
+    res.misfit_path.assign(pts.size() + 1, kNaN);
+    res.misfit_path[0] = misfit(c.targets, res.centre_response);  // step 0: the centre, measured in screening
+    if (!pts.empty()) {
+      Plan p = stage_plan(c, "ascent", c.parameters);
+      p.design_kind = "points";
+      p.points = pts;
+      res.stages.push_back(run_stage(std::move(p), "ascent", out / "2-ascent", launch, opt));
+      const Stage& asc = res.stages.back();
+      for (int row : asc.data.done_rows) {
+        const auto& cells = asc.data.table.rows()[static_cast<std::size_t>(row)];
+        std::vector<double> y;
+        for (std::size_t k = 0; k < nt; ++k) y.push_back(std::get<double>(cells[6 + 2 * np + k]));
+        res.misfit_path[static_cast<std::size_t>(std::get<long long>(cells[1]))] = misfit(c.targets, y);
+      }
     }
+    pts.insert(pts.begin(), centre);
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < res.misfit_path.size(); ++i)
       if (std::isfinite(res.misfit_path[i]) && res.misfit_path[i] < best) {
         best = res.misfit_path[i];
         res.best_step = static_cast<int>(i);
       }
-    if (!std::isfinite(best)) throw RuntimeError(fmt::format("calibration: every run of the descent failed; see {}", asc.dir.string()));
+    if (!std::isfinite(best)) throw RuntimeError(fmt::format("calibration: every run of the descent failed; see {}", (out / "2-ascent").string()));
     centre = pts[static_cast<std::size_t>(res.best_step)];
   }
   res.centre = centre;

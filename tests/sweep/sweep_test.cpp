@@ -275,3 +275,30 @@ TEST(SweepCollect, AResponsePathNoRunHasIsAnInputError) {
 
 }  // namespace
 }  // namespace tdk::sweep
+
+namespace tdk::sweep {
+namespace {
+
+TEST(DoePlan, WritesAPlackettBurmanRunSheet) {
+  const fs::path d = fresh_dir("pbplan");
+  io::write_file_atomic(d / "pb.toml",
+                        "design = \"plackett_burman\"\nruns = 12\nfactors = [\"A\", \"B\", \"C\", \"D\", \"E\"]\n"
+                        "units = [\"\", \"\", \"\", \"\", \"\"]\nrandomize = false\n");
+  ASSERT_EQ(tdk({"doe", "plan", (d / "pb.toml").string(), "-o", (d / "o").string(), "-q"}), 0);
+  const io::CsvData c = io::read_csv(d / "o" / "run_sheet.csv");
+  const auto a = c.numbers("A_coded"), b = c.numbers("B_coded");
+  ASSERT_EQ(a.size(), 12u);
+  // Balanced and orthogonal columns, the published first row (+ + − + + for the first five).
+  double sa = 0, sab = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sa += a[i];
+    sab += a[i] * b[i];
+  }
+  EXPECT_EQ(sa, 0.0);
+  EXPECT_EQ(sab, 0.0);
+  EXPECT_EQ(c.numbers("C_coded")[0], -1.0);
+  EXPECT_EQ(c.numbers("D_coded")[0], 1.0);
+}
+
+}  // namespace
+}  // namespace tdk::sweep

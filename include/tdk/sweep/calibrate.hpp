@@ -1,11 +1,12 @@
 #pragma once
 // Calibration of a simulation's parameters against measured targets, the way the field's DEM
 // calibration papers do it, each stage a sweep:
-//   1. screening: a Plackett-Burman design over every parameter's range; each effect tested against
-//      the dummy columns; the significant parameters go on, the others stay at their centre;
-//   2. steepest descent: along the gradient of the misfit J = Σ ((y_k − t_k) / u_k)², from the
-//      first-order fit of the screening runs, in steps of half a parameter range; the best point
-//      found becomes the next centre;
+//   1. screening: a Plackett-Burman design over every parameter's range and two centre runs; each
+//      effect tested against the dummy columns; the significant parameters go on, the others stay
+//      at their centre;
+//   2. steepest descent: along the gradient of the misfit J = Σ ((y_k − t_k) / u_k)² at the measured
+//      centre, from the first-order fit of the screening runs, in steps of a quarter of the key
+//      parameter's range; the best point found becomes the next centre;
 //   3. response surface: a Box-Behnken design (three parameters), a face-centred central composite
 //      (two) or five levels (one) around that centre, a quadratic model of every target fitted and
 //      tested (ANOVA, lack of fit);
@@ -65,6 +66,7 @@ struct CalibrationResult {
   Summary summary;                  ///< converged: verified within uncertainty; not converged: not
   std::vector<Stage> stages;
   std::vector<doe::ScreeningAnalysis> screening;  ///< one per target
+  std::vector<double> centre_response;  ///< each target at the centre of the ranges (mean of the centre runs)
   std::vector<int> selected;        ///< indices of the parameters past screening
   std::vector<double> misfit_path;  ///< J at each step of the descent (NaN where a run failed)
   int best_step = 0;
