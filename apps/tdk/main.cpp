@@ -235,7 +235,8 @@ int main(int argc, char** argv) {
       }
       // Default out/<study>/<noun>-<verb>/: two verbs on one study never overwrite each other's files.
       const std::string stem = inv.study ? inv.study->stem().string() : chosen.cap;
-      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / (chosen.cap + "-" + chosen.verb)
+      const std::string sub = chosen.spec->shared_output ? chosen.cap : chosen.cap + "-" + chosen.verb;
+      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / sub
                                   : std::filesystem::path(g.out);
       r = tdk::app::run_verb(chosen.cap, chosen.verb, inv);
     }
