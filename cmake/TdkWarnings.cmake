@@ -15,6 +15,16 @@ if(TDK_SANITIZE)
   target_compile_options(tdk_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(tdk_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(TDK_FUZZ)
+  # libFuzzer's coverage instrumentation on every tdk source, with the sanitizers that turn a silent
+  # memory error into a finding; the fuzz program itself links -fsanitize=fuzzer (tests/fuzz).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TDK_FUZZ needs clang (libFuzzer): configure with the `fuzz` preset")
+  endif()
+  target_compile_options(tdk_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                                               -fno-sanitize-recover=undefined)
+  target_link_options(tdk_options INTERFACE -fsanitize=address,undefined)
+endif()
 if(TDK_NATIVE)
   target_compile_options(tdk_options INTERFACE -march=native)
 endif()

@@ -76,7 +76,8 @@ tdk::ProgressFn make_progress(const std::string& mode, bool quiet) {
 void add_globals(CLI::App& app, Globals& g) {
   app.add_option("-o,--out", g.out, "Output folder (default out/<study>)");
   app.add_flag("--json", g.json, "Print results as one JSON document on stdout");
-  app.add_option("--seed", g.seed, "Seed of every random stream (default 1)");
+  // A negative seed would wrap to 2^64 - 1 silently: refused.
+  app.add_option("--seed", g.seed, "Seed of every random stream (default 1)")->check(CLI::NonNegativeNumber);
   app.add_option("-j,--threads", g.threads, "Worker threads (results identical at any count)")->check(CLI::Range(1, 1024));
   app.add_flag("-q,--quiet", g.quiet, "No logs or progress on stderr");
   app.add_flag("-v,--verbose", g.verbose, "More logs on stderr");

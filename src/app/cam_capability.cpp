@@ -79,6 +79,8 @@ std::optional<double> parse_end(io::Section s, const std::string& end, const std
   return v;
 }
 
+std::string slug(const std::string& s, std::size_t k);
+
 CamStudy parse_cam_study(io::Study& st) {
   CamStudy c;
   io::Section root = st.root();
@@ -138,6 +140,12 @@ CamStudy parse_cam_study(io::Study& st) {
       sp.from_spacing = *from;
       sp.to_spacing = *to;
     }
+    // Each schedule writes schedule_<slug of its name>.csv: two names with one slug would overwrite.
+    for (std::size_t j = 0; j < c.schedules.size(); ++j)
+      if (slug(c.schedules[j].name, j) == slug(sp.name, c.schedules.size()))
+        s.problem("name", fmt::format("schedules {} and {} would both write schedule_{}.csv", j + 1,
+                                      c.schedules.size() + 1, slug(sp.name, c.schedules.size())),
+                  "give the schedules names that differ in their letters or digits");
     c.schedules.push_back(sp);
     c.schedule_origin.push_back(origin);
   }

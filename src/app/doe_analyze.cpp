@@ -105,7 +105,12 @@ VerbResult run_analyze(const Invocation& inv) {
   io::Study st = load_study(inv);
   AnalyzeSpec s = parse_analyze(st.root(), st, inv.options);
   st.finish();  // every key checked before anything runs or is written
+  // Ctrl-C / SIGTERM: polled between the steps and inside each least-squares fit; nothing is written.
+  const auto poll = [&inv] {
+    if (inv.run.cancelled()) throw Cancelled();
+  };
   const Data d = read_data(s);
+  poll();
   const std::string title = s.title.empty() ? fmt::format("doe analyze ({})", s.method) : s.title;
 
   VerbResult res;
@@ -132,6 +137,7 @@ VerbResult run_analyze(const Invocation& inv) {
     sec.paragraph(fmt::format("Range analysis of {} runs, {} factors (levels as in {}).", d.x.rows(), s.factors.size(),
                               s.data_name));
     for (std::size_t r = 0; r < s.responses.size(); ++r) {
+      poll();
       const auto ra = doe::range_analysis(d.x, d.y[r], s.names, s.responses[r], s.pool);
       json rj = {{"name", s.responses[r]}, {"mean", ra.mean}, {"order", ra.order}, {"best_larger", ra.best_larger},
                  {"best_smaller", ra.best_smaller}, {"anova", anova_json(ra.anova)}, {"anova_statement", ra.anova_statement}};
@@ -209,7 +215,7 @@ VerbResult run_analyze(const Invocation& inv) {
     std::vector<doe::RegressionResult> fits;
     for (std::size_t r = 0; r < s.responses.size(); ++r) {
       try {
-        fits.push_back(doe::analyze_regression(d.x, d.y[r], rs, s.responses[r]));
+        fits.push_back(doe::analyze_regression(d.x, d.y[r], rs, s.responses[r], inv.run));
       } catch (const doe::ModelError& e) {
         throw InputError(Problem{s.data_name, 0, 0, "responses." + s.responses[r], e.what(),
                                  "add runs, choose a smaller model (--model linear|2fi) or check the factor columns"});
@@ -247,7 +253,7 @@ VerbResult run_analyze(const Invocation& inv) {
                                   {"eigenvalues", std::vector<double>(f.canonical.eigenvalues.data(),
                                                                       f.canonical.eigenvalues.data() + f.canonical.eigenvalues.size())}};
       }
-      const auto summary = doe::fit_summary(d.x, d.y[r], s.names);
+      const auto summary = doe::fit_summary(d.x, d.y[r], s.names, inv.run);
       json sj = json::array();
       Table st_tab({"model", "seq_p", "lof_p", "std_dev", "r2", "adj_r2", "pred_r2", "press", "remark"});
       for (const auto& row : summary) {
@@ -300,6 +306,7 @@ VerbResult run_analyze(const Invocation& inv) {
       std::vector<const doe::RegressionResult*> ms;
       for (const auto& f : fits) ms.push_back(&f);
       auto goals = resolve_goals(s, d, false);
+      poll();
       const auto o = doe::optimize_desirability(ms, goals);
       j["optimum"] = optimum_json(s, d, fits, goals, o);
       slice = o.x_coded;
@@ -327,6 +334,7 @@ VerbResult run_analyze(const Invocation& inv) {
       }
     }
     for (std::size_t r = 0; r < fits.size(); ++r) {
+      poll();
       for (auto& p : regression_svgs(fits[r], d, static_cast<int>(r), s, slice, s.optimize)) svgs.push_back(p);
     }
   }
@@ -345,6 +353,7 @@ VerbResult run_analyze(const Invocation& inv) {
 
   res.json = j;
   res.text = text;
+  poll();
   if (inv.write_files) {
     io::OutputDir out(inv.out_dir, {.bom = inv.bom});
     for (const auto& c : csvs) out.write_csv(c.name, c.table);

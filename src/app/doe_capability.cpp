@@ -43,6 +43,11 @@ VerbResult run_plan(const Invocation& inv) {
     if (lv.has(factors[i])) levels[i] = lv.numbers(factors[i]);
   if (units.size() != k) root.problem("units", fmt::format("needs one unit per factor ({}), has {}", k, units.size()));
   if (k == 0) root.problem("factors", "needs at least one factor");
+  doe_detail::require_unique(root, "factors", factors);
+  doe_detail::require_unique(root, "responses", responses);
+  for (std::size_t i = 0; i < std::min(low.size(), high.size()); ++i)
+    if (!(high[i] > low[i]))
+      root.problem("high", fmt::format("high[{}] = {:g} must exceed low[{}] = {:g}", i, high[i], i, low[i]));
   st.finish();
 
   // The design.

@@ -21,6 +21,14 @@ std::string response_label(const std::string& name) {
       return fmt::format("{} ({})", name.substr(0, name.size() - suf.size()), u);
   return name;
 }
+// Runs shown in a scatter: all up to kMaxMarkers, else every stride-th (an SVG of 10^6 markers is
+// ~60 MB and shows nothing more); the caption says so.
+constexpr Eigen::Index kMaxMarkers = 5000;
+Eigen::Index marker_stride(Eigen::Index n) { return n <= kMaxMarkers ? 1 : (n + kMaxMarkers - 1) / kMaxMarkers; }
+std::string runs_label(Eigen::Index n) {
+  const Eigen::Index k = marker_stride(n);
+  return k == 1 ? std::string("runs") : fmt::format("runs (1 in {} of {} shown)", k, n);
+}
 }  // namespace
 
 std::string main_effects_svg(const doe::RangeResult& r, const std::string& title, const std::string& ylabel) {
@@ -98,7 +106,7 @@ std::vector<std::pair<std::string, std::string>> regression_svgs(const doe::Regr
       fig.contour(g, {}, true, response_label(f.response));
       // The design points of this pair.
       std::vector<double> px, py;
-      for (Eigen::Index i = 0; i < d.x.rows(); ++i) {
+      for (Eigen::Index i = 0; i < d.x.rows(); i += marker_stride(d.x.rows())) {
         px.push_back(actual(a, d.x(i, static_cast<Eigen::Index>(a))));
         py.push_back(actual(b, d.x(i, static_cast<Eigen::Index>(b))));
       }
@@ -106,7 +114,7 @@ std::vector<std::pair<std::string, std::string>> regression_svgs(const doe::Regr
       ps.color = "#000000";
       ps.marker = "o";
       ps.marker_size = 2.5;
-      fig.scatter(px, py, "design points", ps);
+      fig.scatter(px, py, marker_stride(d.x.rows()) == 1 ? "design points" : "design points, " + runs_label(d.x.rows()), ps);
       if (mark_optimum) {
         plot::Style os;
         os.color = "#d55e00";
@@ -139,16 +147,16 @@ std::vector<std::pair<std::string, std::string>> regression_svgs(const doe::Regr
       sf.ylabel = label(b);
       sf.zlabel = response_label(f.response);
       std::vector<double> sx, sy, sz;
-      for (Eigen::Index i = 0; i < d.x.rows(); ++i) {
+      for (Eigen::Index i = 0, j = 0; i < d.x.rows(); i += marker_stride(d.x.rows()), ++j) {
         bool on = true;
         for (std::size_t o = 0; o < k; ++o)
           if (o != a && o != b && std::fabs(d.x(i, static_cast<Eigen::Index>(o)) - slice[o]) > 1e-9) on = false;
         if (!on) continue;
-        sx.push_back(px[static_cast<std::size_t>(i)]);
-        sy.push_back(py[static_cast<std::size_t>(i)]);
+        sx.push_back(px[static_cast<std::size_t>(j)]);
+        sy.push_back(py[static_cast<std::size_t>(j)]);
         sz.push_back(d.y[static_cast<std::size_t>(r)](i));
       }
-      if (!sx.empty()) sf.points(sx, sy, sz, "runs");
+      if (!sx.empty()) sf.points(sx, sy, sz, runs_label(d.x.rows()));
       out.emplace_back(fmt::format("{}_surface_{}_{}.svg", f.response, s.names[a], s.names[b]), sf.svg());
     }
   // Predicted vs actual, with the 1:1 line.
@@ -158,7 +166,8 @@ std::vector<std::pair<std::string, std::string>> regression_svgs(const doe::Regr
     fig.xlabel = "actual " + response_label(f.response);
     fig.ylabel = "predicted " + response_label(f.response);
     const Eigen::VectorXd& y = d.y[static_cast<std::size_t>(r)];
-    std::vector<double> ya(y.data(), y.data() + y.size()), yp(f.lf.fitted.data(), f.lf.fitted.data() + f.lf.fitted.size());
+    std::vector<double> ya, yp;
+    for (Eigen::Index i = 0; i < y.size(); i += marker_stride(y.size())) ya.push_back(y(i)), yp.push_back(f.lf.fitted(i));
     const double lo = std::min(*std::min_element(ya.begin(), ya.end()), *std::min_element(yp.begin(), yp.end()));
     const double hi = std::max(*std::max_element(ya.begin(), ya.end()), *std::max_element(yp.begin(), yp.end()));
     plot::Style l;
@@ -167,7 +176,7 @@ std::vector<std::pair<std::string, std::string>> regression_svgs(const doe::Regr
     fig.line({lo, hi}, {lo, hi}, "1:1", l);
     plot::Style p;
     p.marker = "o";
-    fig.scatter(ya, yp, "runs", p);
+    fig.scatter(ya, yp, runs_label(y.size()), p);
     fig.legend = plot::LegendPos::kUpperLeft;
     out.emplace_back(f.response + "_predicted_vs_actual.svg", fig.svg());
   }
@@ -179,13 +188,13 @@ std::vector<std::pair<std::string, std::string>> regression_svgs(const doe::Regr
     fig.ylabel = "internally studentized residual";
     std::vector<double> xp, rs;
     const double sd = std::sqrt(f.lf.mse);
-    for (Eigen::Index i = 0; i < f.lf.fitted.size(); ++i) {
+    for (Eigen::Index i = 0; i < f.lf.fitted.size(); i += marker_stride(f.lf.fitted.size())) {
       xp.push_back(f.lf.fitted(i));
       rs.push_back(f.lf.residuals(i) / (sd * std::sqrt(std::max(1e-300, 1.0 - f.lf.leverage(i)))));
     }
     plot::Style p;
     p.marker = "o";
-    fig.scatter(xp, rs, "runs", p);
+    fig.scatter(xp, rs, runs_label(f.lf.fitted.size()), p);
     plot::Style z;
     z.color = "#777777";
     z.width = 1.0;

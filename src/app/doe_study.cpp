@@ -32,6 +32,16 @@ std::vector<std::string> name_list(io::Section& s, const std::string& key, std::
   return out;
 }
 
+void require_unique(io::Section& s, const std::string& key, const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[i] == names[j]) {
+        s.problem(key, fmt::format("'{}' is given twice (entries {} and {})", excerpt(names[i]), j + 1, i + 1),
+                  "each name once");
+        break;
+      }
+}
+
 namespace {
 
 doe::Goal parse_goal_word(const std::string& w, bool& ok) {
@@ -61,6 +71,8 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
   }
   s.factors = name_list(root, "factors", std::nullopt);
   s.responses = name_list(root, "responses", std::nullopt);
+  require_unique(root, "factors", s.factors);
+  require_unique(root, "responses", s.responses);
   s.names = name_list(root, "names", s.factors);
   s.units = name_list(root, "units", std::vector<std::string>(s.factors.size(), ""));
   if (s.names.size() != s.factors.size())
@@ -166,7 +178,7 @@ Data read_data(const AnalyzeSpec& s) {
   const io::CsvData csv = io::read_csv(s.data);
   const std::string file = s.data_name.empty() ? s.data.string() : s.data_name;
   Data d;
-  const auto n = static_cast<Eigen::Index>(csv.rows.size());
+  const auto n = static_cast<Eigen::Index>(csv.row_count());
   const auto k = static_cast<Eigen::Index>(s.factors.size());
   if (n == 0) throw InputError(Problem{file, 0, 0, "", "the data file has no rows", ""});
   // Every column first (each throws naming file and column, or row and column of a bad cell).

@@ -66,6 +66,8 @@ struct AnalyzeSpec {
 /// A list of names: a TOML array, or one string of comma-separated names (as typed on the command
 /// line: --factors A,B,C).
 std::vector<std::string> name_list(io::Section& s, const std::string& key, std::optional<std::vector<std::string>> def);
+/// Records a problem at `key` for every name of `names` given more than once.
+void require_unique(io::Section& s, const std::string& key, const std::vector<std::string>& names);
 
 /// Reads the analyze spec from the study (records problems; call finish() after).
 AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<std::string, std::string>& options);

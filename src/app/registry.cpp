@@ -59,7 +59,9 @@ VerbResult run_verb(const std::string& capability, const std::string& verb, cons
   if (!v)
     throw InputError(Problem{"", 0, 0, "", fmt::format("unknown verb '{} {}'", capability, verb),
                              fmt::format("see tdk {} --help", capability)});
-  return v->run(inv);
+  // Where no inner step named what it was building when memory ran out, the verb is named.
+  return building(fmt::format("the results of `tdk {} {}` (the study needs more memory than there is)", capability, verb),
+                  [&] { return v->run(inv); });
 }
 
 void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st,

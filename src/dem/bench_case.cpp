@@ -9,16 +9,23 @@
 namespace tdk::dem {
 
 std::vector<ParticleInit> read_particle_csv(const std::filesystem::path& file, int material) {
-  const io::CsvData d = io::read_csv(file);
-  const auto x = d.numbers("x_m"), y = d.numbers("y_m"), z = d.numbers("z_m"), r = d.numbers("radius_m");
-  std::vector<ParticleInit> out(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) {
-    if (!(r[k] > 0.0))
-      throw InputError(Problem{d.file, d.line_of_row[k], 0, "radius_m",
-                               "radius must be > 0", "every sphere needs a positive radius in metres"});
-    out[k].x = {x[k], y[k], z[k]};
-    out[k].radius = r[k];
-    out[k].material = material;
+  // Streamed twice: once to count the rows, once to fill a vector of exactly that size, so the
+  // reader holds no more than the particles themselves and one row of text.
+  std::size_t rows = 0;
+  for (io::CsvReader count(file); count.next();) ++rows;
+  io::CsvReader d(file);
+  const std::size_t cx = d.column("x_m"), cy = d.column("y_m"), cz = d.column("z_m"), cr = d.column("radius_m");
+  std::vector<ParticleInit> out;
+  out.reserve(rows);
+  while (d.next()) {
+    ParticleInit p;
+    p.x = {d.number(cx), d.number(cy), d.number(cz)};
+    p.radius = d.number(cr);
+    p.material = material;
+    if (!(p.radius > 0.0))
+      throw InputError(Problem{d.file(), d.line(), static_cast<int>(cr) + 1, "radius_m", "radius must be > 0",
+                               "every sphere needs a positive radius in metres"});
+    out.push_back(p);
   }
   return out;
 }

@@ -36,7 +36,7 @@ std::vector<double> csv_column(const io::CsvData& d, const std::string& stem, co
     throw InputError(Problem{d.file, 1, 0, "", fmt::format("no column {} (the header has: {})", names, have),
                              "name each column with its unit, e.g. t_s,x_mm,y_mm,z_mm,angle_deg"});
   }
-  return std::vector<double>(d.rows.size(), 0.0);
+  return std::vector<double>(d.row_count(), 0.0);
 }
 
 std::vector<MotionRow> rows_of(const std::vector<double>& t, const std::vector<double>& x, const std::vector<double>& y,

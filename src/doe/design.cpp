@@ -131,6 +131,7 @@ Design box_behnken(int k, int centre) {
 Design central_composite(int k, CcdType type, double alpha, int centre) {
   if (k < 2 || k > 10) throw std::invalid_argument(fmt::format("a central composite design needs 2 to 10 factors, got {}", k));
   if (centre < 0) throw std::invalid_argument("the number of centre points must be >= 0");
+  if (!std::isfinite(alpha)) throw std::invalid_argument(fmt::format("the axial distance alpha must be finite, got {}", alpha));
   const Design f = full_factorial(k);
   const int nf = f.rows();
   // Rotatable: alpha = (number of factorial points)^(1/4) (Box & Hunter 1957).

@@ -9,6 +9,8 @@
 #include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
+#include "tdk/core/error.hpp"
+
 namespace tdk::doe {
 
 namespace {
@@ -20,21 +22,31 @@ struct PureError {
   int df = 0;
 };
 PureError pure_error(const Eigen::MatrixXd& x, const Eigen::VectorXd& y) {
-  std::map<std::vector<long long>, std::vector<double>> groups;
-  for (Eigen::Index r = 0; r < x.rows(); ++r) {
-    std::vector<long long> key(static_cast<std::size_t>(x.cols()));
-    // Settings equal to 1e-9 in coded units are the same point.
-    for (Eigen::Index c = 0; c < x.cols(); ++c) key[static_cast<std::size_t>(c)] = std::llround(x(r, c) * 1e9);
-    groups[key].push_back(y(r));
-  }
+  // Settings equal to 1e-9 in coded units are the same point. Runs are grouped by sorting their
+  // rounded settings (stable, so each group keeps the runs in file order, and the groups come in
+  // the lexicographic order of their settings): memory of one key per run, not a map node.
+  const Eigen::Index n = x.rows(), k = x.cols();
+  std::vector<long long> key(static_cast<std::size_t>(n * k));
+  for (Eigen::Index r = 0; r < n; ++r)
+    for (Eigen::Index c = 0; c < k; ++c) key[static_cast<std::size_t>(r * k + c)] = std::llround(x(r, c) * 1e9);
+  auto row_key = [&](Eigen::Index r) { return key.begin() + r * k; };
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  for (Eigen::Index r = 0; r < n; ++r) order[static_cast<std::size_t>(r)] = r;
+  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::lexicographical_compare(row_key(a), row_key(a) + k, row_key(b), row_key(b) + k);
+  });
   PureError pe;
-  for (const auto& [k, v] : groups) {
-    if (v.size() < 2) continue;
-    double m = 0;
-    for (double yi : v) m += yi;
-    m /= static_cast<double>(v.size());
-    for (double yi : v) pe.ss += (yi - m) * (yi - m);
-    pe.df += static_cast<int>(v.size()) - 1;
+  for (std::size_t g = 0; g < order.size();) {
+    std::size_t e = g + 1;
+    while (e < order.size() && std::equal(row_key(order[g]), row_key(order[g]) + k, row_key(order[e]))) ++e;
+    if (e - g >= 2) {
+      double m = 0;
+      for (std::size_t i = g; i < e; ++i) m += y(order[i]);
+      m /= static_cast<double>(e - g);
+      for (std::size_t i = g; i < e; ++i) pe.ss += (y(order[i]) - m) * (y(order[i]) - m);
+      pe.df += static_cast<int>(e - g) - 1;
+    }
+    g = e;
   }
   return pe;
 }
@@ -65,31 +77,39 @@ double f_upper_p(double f, double df1, double df2) {
   return boost::math::cdf(boost::math::complement(d, f));
 }
 
-LinearFit ols(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vector<std::string>& names) {
+namespace {
+
+[[noreturn]] void singular(Eigen::Index dep, int rank, Eigen::Index p, const std::vector<std::string>& names) {
+  const std::string which = static_cast<std::size_t>(dep) < names.size()
+                                ? fmt::format("term '{}'", names[static_cast<std::size_t>(dep)])
+                                : fmt::format("column {}", dep + 1);
+  throw ModelError(fmt::format("singular design matrix: {} is a linear combination of the other terms "
+                               "(rank {} of {}); the design cannot estimate this model",
+                               which, rank, p));
+}
+
+// The statistics that follow from beta, fitted values and leverages, the same on both paths.
+void finish_fit(LinearFit& f, const Eigen::VectorXd& y, Eigen::Index n, Eigen::Index p) {
+  f.sse = f.residuals.squaredNorm();
+  const double ybar = y.mean();
+  f.sst = (y.array() - ybar).square().sum();
+  f.df_res = static_cast<int>(n - p);
+  f.mse = f.df_res > 0 ? f.sse / f.df_res : kNaN;
+  f.r2 = f.sst > 0 ? 1.0 - f.sse / f.sst : kNaN;
+  f.se = (f.mse * f.xtx_inv.diagonal().array()).sqrt();
+}
+
+// Dense path: the whole (equilibrated) matrix in one pivoted QR.
+LinearFit ols_dense(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& scale,
+                    const std::vector<std::string>& names) {
   const Eigen::Index n = x.rows(), p = x.cols();
-  if (n < p)
-    throw ModelError(fmt::format("too few runs for the model: {} runs, {} terms to estimate", n, p));
-  // Equilibrate the columns (unit 2-norm) so the pivoted QR's rank decision is scale-free.
-  Eigen::VectorXd scale(p);
-  for (Eigen::Index j = 0; j < p; ++j) {
-    const double nj = x.col(j).norm();
-    scale(j) = nj > 0 ? 1.0 / nj : 1.0;
-  }
   const Eigen::MatrixXd xs = x * scale.asDiagonal();
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(xs);
   qr.setThreshold(1e-10);
   LinearFit f;
   f.rank = static_cast<int>(qr.rank());
-  if (f.rank < p) {
-    // The first column (in pivot order) left out of the rank is a combination of the others.
-    const Eigen::Index dep = qr.colsPermutation().indices()(f.rank);
-    const std::string which = static_cast<std::size_t>(dep) < names.size()
-                                  ? fmt::format("term '{}'", names[static_cast<std::size_t>(dep)])
-                                  : fmt::format("column {}", dep + 1);
-    throw ModelError(fmt::format("singular design matrix: {} is a linear combination of the other terms "
-                                 "(rank {} of {}); the design cannot estimate this model",
-                                 which, f.rank, p));
-  }
+  // The first column (in pivot order) left out of the rank is a combination of the others.
+  if (f.rank < p) singular(qr.colsPermutation().indices()(f.rank), f.rank, p, names);
   // Solve, then one step of iterative refinement on the residual.
   Eigen::VectorXd bs = qr.solve(y);
   const Eigen::VectorXd r0 = y - xs * bs;
@@ -110,18 +130,89 @@ LinearFit ols(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vec
   f.residuals = y - f.fitted;
   const Eigen::MatrixXd q1 = qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
   f.leverage = q1.rowwise().squaredNorm();
-  f.sse = f.residuals.squaredNorm();
-  const double ybar = y.mean();
-  f.sst = (y.array() - ybar).square().sum();
-  f.df_res = static_cast<int>(n - p);
-  f.mse = f.df_res > 0 ? f.sse / f.df_res : kNaN;
-  f.r2 = f.sst > 0 ? 1.0 - f.sse / f.sst : kNaN;
-  f.se = (f.mse * f.xtx_inv.diagonal().array()).sqrt();
+  finish_fit(f, y, n, p);
   return f;
 }
 
+// Blocked path for many runs: the R factor of the equilibrated X is built a block of rows at a time
+// (a Householder QR of R stacked on the next block, Q'y carried along), so nothing of n x p size is
+// formed besides X itself; the rank is decided by a pivoted QR of R (X and R have the same column
+// space geometry: X = QR with Q orthonormal); one refinement step by the corrected semi-normal
+// equations (Björck 1987), which restores the accuracy of QR with refinement without keeping Q;
+// leverages h_ii = ||R^-T x_i||². Cancellation is polled at each block.
+LinearFit ols_blocked(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Eigen::VectorXd& scale,
+                      const std::vector<std::string>& names, const RunOptions& run) {
+  const Eigen::Index n = x.rows(), p = x.cols();
+  Eigen::MatrixXd r = Eigen::MatrixXd::Zero(p, p);
+  Eigen::VectorXd qty = Eigen::VectorXd::Zero(p);
+  Eigen::MatrixXd w;
+  Eigen::VectorXd z;
+  for (Eigen::Index b = 0; b < n; b += kOlsBlockRows) {
+    if (run.cancelled()) throw Cancelled();
+    const Eigen::Index m = std::min(kOlsBlockRows, n - b);
+    w.resize(p + m, p);
+    z.resize(p + m);
+    w.topRows(p) = r;
+    w.bottomRows(m) = x.middleRows(b, m) * scale.asDiagonal();
+    z.head(p) = qty;
+    z.tail(m) = y.segment(b, m);
+    Eigen::HouseholderQR<Eigen::MatrixXd> h(w);
+    r = h.matrixQR().topRows(p).template triangularView<Eigen::Upper>();
+    z.applyOnTheLeft(h.householderQ().transpose());
+    qty = z.head(p);
+  }
+  // Rank: the pivoted QR of R decides as the pivoted QR of X would.
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> rq(r);
+  rq.setThreshold(1e-10);
+  LinearFit f;
+  f.rank = static_cast<int>(rq.rank());
+  if (f.rank < p) singular(rq.colsPermutation().indices()(f.rank), f.rank, p, names);
+  const auto ru = r.template triangularView<Eigen::Upper>();
+  Eigen::VectorXd bs = ru.solve(qty);
+  // Corrected semi-normal equations: R'R d = S X' (y - X S bs).
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(p);
+  for (Eigen::Index b = 0; b < n; b += kOlsBlockRows) {
+    if (run.cancelled()) throw Cancelled();
+    const Eigen::Index m = std::min(kOlsBlockRows, n - b);
+    const Eigen::MatrixXd xb = x.middleRows(b, m) * scale.asDiagonal();
+    g += xb.transpose() * (y.segment(b, m) - xb * bs);
+  }
+  bs += ru.solve(r.transpose().template triangularView<Eigen::Lower>().solve(g));
+  f.beta = scale.asDiagonal() * bs;
+
+  const Eigen::MatrixXd rinv = ru.solve(Eigen::MatrixXd::Identity(p, p));
+  f.xtx_inv = scale.asDiagonal() * (rinv * rinv.transpose()) * scale.asDiagonal();
+  f.fitted = x * f.beta;
+  f.residuals = y - f.fitted;
+  f.leverage.resize(n);
+  for (Eigen::Index b = 0; b < n; b += kOlsBlockRows) {
+    if (run.cancelled()) throw Cancelled();
+    const Eigen::Index m = std::min(kOlsBlockRows, n - b);
+    f.leverage.segment(b, m) = ((x.middleRows(b, m) * scale.asDiagonal()) * rinv).rowwise().squaredNorm();
+  }
+  finish_fit(f, y, n, p);
+  return f;
+}
+
+}  // namespace
+
+LinearFit ols(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vector<std::string>& names,
+              const RunOptions& run, Eigen::Index dense_rows) {
+  const Eigen::Index n = x.rows(), p = x.cols();
+  if (n < p)
+    throw ModelError(fmt::format("too few runs for the model: {} runs, {} terms to estimate", n, p));
+  if (run.cancelled()) throw Cancelled();
+  // Equilibrate the columns (unit 2-norm) so the pivoted QR's rank decision is scale-free.
+  Eigen::VectorXd scale(p);
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double nj = x.col(j).norm();
+    scale(j) = nj > 0 ? 1.0 / nj : 1.0;
+  }
+  return n <= dense_rows ? ols_dense(x, y, scale, names) : ols_blocked(x, y, scale, names, run);
+}
+
 RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const RegressionSpec& spec,
-                                    const std::string& response) {
+                                    const std::string& response, const RunOptions& run) {
   RegressionResult res;
   res.response = response;
   res.n = static_cast<int>(x.rows());
@@ -133,8 +224,9 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
     throw ModelError(fmt::format("too few runs for the {} model of {}: {} runs for {} coefficients; it needs at "
                                  "least {} runs (one residual degree of freedom)",
                                  to_string(spec.order), response, res.n, p, p + 1));
-  const Eigen::MatrixXd m = model_matrix(x, res.terms);
-  res.lf = ols(m, y, res.term_names);
+  const Eigen::MatrixXd m = building(fmt::format("the model matrix of {} ({} runs × {} terms)", response, res.n, p),
+                                     [&] { return model_matrix(x, res.terms); });
+  res.lf = ols(m, y, res.term_names, run);
   const LinearFit& f = res.lf;
   const double df_res = f.df_res;
   const double tq = t_quantile(1.0 - spec.alpha / 2.0, df_res);
@@ -166,7 +258,7 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
   } else {
     double prev = f.sst;  // SSE of the mean-only model
     for (int j = 1; j < p; ++j) {
-      const LinearFit sub = ols(m.leftCols(j + 1), y, res.term_names);
+      const LinearFit sub = ols(m.leftCols(j + 1), y, res.term_names, run);
       term_ss[static_cast<std::size_t>(j)] = prev - sub.sse;
       prev = sub.sse;
     }
@@ -283,7 +375,7 @@ Interval prediction_interval(const RegressionResult& r, const double* x_coded, i
 }
 
 std::vector<FitSummaryRow> fit_summary(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                                       const std::vector<std::string>& factors) {
+                                       const std::vector<std::string>& factors, const RunOptions& run) {
   const int k = static_cast<int>(x.cols());
   const PureError pe = pure_error(x, y);
   std::vector<FitSummaryRow> rows;
@@ -297,7 +389,7 @@ std::vector<FitSummaryRow> fit_summary(const Eigen::MatrixXd& x, const Eigen::Ve
     if (k < 2 && o == ModelOrder::kTwoFi) continue;  // 2FI equals linear for one factor
     try {
       if (static_cast<int>(x.rows()) <= p) throw ModelError("too few runs");
-      const LinearFit f = ols(model_matrix(x, terms), y, names_of(terms, factors));
+      const LinearFit f = ols(model_matrix(x, terms), y, names_of(terms, factors), run);
       r.seq_ss = prev_sse - f.sse;
       r.seq_df = p - prev_p;
       r.seq_f = (r.seq_ss / r.seq_df) / f.mse;

@@ -60,7 +60,11 @@ void svg_to_png(const std::string& svg, const std::filesystem::path& png, double
                        png.string());
   }
   fs::rename(tmp_png, png, ec);
-  if (ec) throw RuntimeError("cannot rename into " + png.string());
+  if (ec) {
+    const std::string why = ec.message();  // before remove() reuses ec
+    fs::remove(tmp_png, ec);
+    throw RuntimeError(fmt::format("cannot write {}: {}", png.string(), why));
+  }
 }
 
 }  // namespace tdk::io

@@ -1,6 +1,8 @@
 #include "tdk/io/study.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -59,6 +61,200 @@ const char* type_name(const toml::node& n) {
     default: return "a date/time";
   }
 }
+// A number's fallback when it fails its check: the default, else 1 or 0 (in the file's unit) when
+// admissible, else the bound, so that nothing computed before finish() reports the problem ever
+// sees the bad value (and no count sized from it explodes).
+double fallback(std::optional<double> def, const Bounds& b) {
+  if (def) return *def;
+  if (b.contains(1.0)) return 1.0;
+  if (b.contains(0.0)) return 0.0;
+  if (std::isfinite(b.lo) && b.lo >= 0.0) return b.lo_open ? std::nextafter(b.lo, b.hi) : b.lo;
+  if (std::isfinite(b.hi)) return b.hi_open ? std::nextafter(b.hi, b.lo) : b.hi;
+  return 0.0;
+}
+
+// Checks one number read from a study: finite, in range, and (where the caller gave no bound on that
+// side) within kMaxMagnitude, beyond which no quantity of a transplanting machine lies in SI units.
+// Returns the problem's text, empty when the value is good.
+std::string number_problem(double v, const Bounds& b, double to_si) {
+  if (std::isnan(v)) return "is not a number (nan)";
+  if (!std::isfinite(v)) return fmt::format("value {:g} is not a finite number", v);
+  if (!b.contains(v)) return fmt::format("value {:g} out of range: must be {}", v, b.text());
+  const double si = std::fabs(v * to_si);
+  if ((!std::isfinite(b.hi) && v > 0 && si > Study::kMaxMagnitude) ||
+      (!std::isfinite(b.lo) && v < 0 && si > Study::kMaxMagnitude) || !std::isfinite(v * to_si))
+    return fmt::format("value {:g} is beyond any physical value of this quantity (|value| in SI units ≤ {:g})", v,
+                       Study::kMaxMagnitude);
+  return {};
+}
+
+// The deepest nesting of keys and values in a TOML text, found by a scan that does not recurse:
+// table headers, dotted keys, arrays and inline tables each add their levels. toml++ recurses once
+// per level, and a study thousands of levels deep would overflow the stack inside the parser, so
+// the text is refused before it is parsed. Throws InputError naming the line.
+void check_nesting(std::string_view text, const std::string& file) {
+  struct Open {
+    char kind;  // '[' array, '{' inline table
+    int base;   // depth outside it
+  };
+  std::vector<Open> stack;
+  int line = 1, col = 1;
+  int header = 0;     // levels of the current [table] header
+  int segments = 1;   // segments of the key being read
+  bool key = true;    // reading a key (else a value)
+  bool line_start = true;
+  int depth = 0;      // depth of the value being read
+  auto refuse = [&](int d) {
+    throw InputError(Problem{file, line, col, "",
+                             fmt::format("keys and values nest {} levels deep here; a study may nest at most {}", d,
+                                         Study::kMaxDepth),
+                             "check this line for a runaway dotted key, table header or nested array"});
+  };
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  auto advance = [&](std::size_t k) {
+    for (std::size_t e = std::min(n, i + k); i < e; ++i) {
+      if (text[i] == '\n') ++line, col = 1;
+      else ++col;
+    }
+  };
+  // Skips a string starting at text[i] (a quote); multi-line strings when tripled.
+  auto skip_string = [&] {
+    const char q = text[i];
+    const bool triple = i + 2 < n && text[i + 1] == q && text[i + 2] == q;
+    advance(triple ? 3 : 1);
+    while (i < n) {
+      if (q == '"' && text[i] == '\\') {
+        advance(2);
+        continue;
+      }
+      if (text[i] == q) {
+        if (!triple) {
+          advance(1);
+          return;
+        }
+        if (i + 2 < n && text[i + 1] == q && text[i + 2] == q) {
+          advance(3);
+          while (i < n && text[i] == q) advance(1);  // up to two quotes may end the content
+          return;
+        }
+      }
+      if (!triple && text[i] == '\n') return;  // unterminated: the parser reports it
+      advance(1);
+    }
+  };
+  while (i < n) {
+    const char c = text[i];
+    if (c == '"' || c == '\'') {
+      line_start = false;
+      skip_string();
+      continue;
+    }
+    if (c == '#') {
+      while (i < n && text[i] != '\n') advance(1);
+      continue;
+    }
+    if (c == '\n') {
+      advance(1);
+      if (stack.empty()) line_start = true, key = true, segments = 1;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') {
+      advance(1);
+      continue;
+    }
+    if (line_start && stack.empty() && c == '[') {
+      // A table header: [a.b] or [[a.b]]; its segments are the base of the keys below it.
+      line_start = false;
+      advance(text.substr(i, 2) == "[[" ? 2 : 1);
+      int seg = 1;
+      while (i < n && text[i] != ']' && text[i] != '\n') {
+        if (text[i] == '"' || text[i] == '\'') {
+          skip_string();
+          continue;
+        }
+        if (text[i] == '.' && ++seg > Study::kMaxDepth) refuse(seg);
+        advance(1);
+      }
+      header = seg;
+      while (i < n && text[i] == ']') advance(1);
+      key = false;  // the rest of the line is a comment or an error for the parser
+      continue;
+    }
+    line_start = false;
+    if (key) {
+      const int base = stack.empty() ? header : stack.back().base;  // depth of the table the key is in
+      if (c == '.') {
+        if (base + ++segments > Study::kMaxDepth) refuse(base + segments);
+      } else if (c == '=') {
+        depth = base + segments;
+        if (depth > Study::kMaxDepth) refuse(depth);
+        key = false;
+      } else if (c == '}' && !stack.empty()) {  // an empty inline table
+        depth = stack.back().base;
+        stack.pop_back();
+        key = false;
+      }
+      advance(1);
+      continue;
+    }
+    // A value.
+    if (c == '[' || c == '{') {
+      stack.push_back({c, depth});
+      if (depth + 1 > Study::kMaxDepth) refuse(depth + 1);
+      if (c == '[') depth += 1;
+      else key = true, segments = 1;
+    } else if ((c == ']' || c == '}') && !stack.empty()) {
+      depth = stack.back().base;
+      stack.pop_back();
+    } else if (c == ',' && !stack.empty()) {
+      if (stack.back().kind == '{') key = true, segments = 1;
+      else depth = stack.back().base + 1;
+    }
+    advance(1);
+  }
+}
+
+// Parses TOML text after the nesting check; a syntax error is an InputError with line and column.
+toml::table parse_toml(std::string_view text, const std::string& file) {
+  check_nesting(text, file);
+  try {
+    return building(fmt::format("the TOML tree of {}", file), [&] { return toml::parse(text, std::string_view(file)); });
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw InputError(Problem{file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column), "",
+                             excerpt(e.description(), 300), "the file is not valid TOML"});
+  }
+}
+
+// One segment of an override's dotted key: a bare key and an optional [index].
+struct KeyPart {
+  std::string name;
+  std::optional<std::size_t> index;
+};
+
+// "section.array[2].key" as parts; an empty optional when the key is not of that form.
+std::optional<std::vector<KeyPart>> split_key(std::string_view key) {
+  std::vector<KeyPart> parts;
+  std::size_t i = 0;
+  while (true) {
+    KeyPart p;
+    while (i < key.size() && (std::isalnum(static_cast<unsigned char>(key[i])) || key[i] == '_' || key[i] == '-'))
+      p.name += key[i++];
+    if (p.name.empty()) return std::nullopt;
+    if (i < key.size() && key[i] == '[') {
+      std::size_t idx = 0;
+      const auto [end, ec] = std::from_chars(key.data() + i + 1, key.data() + key.size(), idx);
+      if (ec != std::errc() || end == key.data() + key.size() || *end != ']') return std::nullopt;
+      p.index = idx;
+      i = static_cast<std::size_t>(end - key.data()) + 1;
+    }
+    parts.push_back(std::move(p));
+    if (i == key.size()) return parts;
+    if (key[i] != '.') return std::nullopt;
+    ++i;
+  }
+}
 }  // namespace
 
 // ---- Study -----------------------------------------------------------------------------------
@@ -73,19 +269,13 @@ Study Study::parse(std::string_view text, std::string name, const Overrides& ove
   st.file_ = std::move(name);
   st.base_dir_ = std::filesystem::path(st.file_).parent_path();
   st.hash_ = fnv1a64(text);
-  try {
-    *st.root_ = toml::parse(text, std::string_view(st.file_));
-  } catch (const toml::parse_error& e) {
-    const auto& src = e.source();
-    throw InputError(Problem{st.file_, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column), "",
-                             std::string(e.description()), "the file is not valid TOML"});
-  }
+  *st.root_ = parse_toml(text, st.file_);
   st.apply_overrides(overrides);
   return st;
 }
 
 Study Study::load(const std::filesystem::path& file, const Overrides& overrides) {
-  const std::string text = read_file(file);
+  const std::string text = read_file(file, kMaxFileBytes);
   return parse(text, file.string(), overrides);
 }
 
@@ -99,35 +289,101 @@ Study Study::empty(const Overrides& overrides) {
 void Study::apply_overrides(const Overrides& o) {
   for (const auto& [key, value] : o) {
     hash_ = fnv1a64(key + "=" + value, hash_);
-    // Parse the value as a TOML value; fall back to a string.
-    toml::table parsed;
-    bool ok = true;
+    overridden_.insert(key);
+    auto refuse = [&](std::string message, std::string hint) {
+      add_problem(nullptr, key, std::move(message), std::move(hint));
+    };
+    const auto parts = split_key(key);
+    if (!parts) {
+      refuse("is not a key path", "write section.key, or section.array[2].key for one entry of an array of tables");
+      continue;
+    }
+    if (parts->size() > static_cast<std::size_t>(kMaxDepth)) {
+      refuse(fmt::format("has {} levels; a study may nest at most {}", parts->size(), kMaxDepth), "");
+      continue;
+    }
+    // The value as TOML (same nesting check as a file); text that is not TOML is a string.
+    const std::string text = "v = " + value;
     try {
-      parsed = toml::parse("v = " + value);
+      check_nesting(text, "command line --" + key);
+    } catch (const InputError& e) {
+      add_problem(nullptr, key, e.problems().front().message, e.problems().front().hint);
+      continue;
+    }
+    toml::table parsed;
+    bool is_toml = true;
+    try {
+      parsed = toml::parse(text);
     } catch (const toml::parse_error&) {
+      is_toml = false;
+    }
+    toml::node* node = nullptr;  // the node the key names, created as tables where absent
+    toml::table* t = root_.get();
+    std::string where;  // the key path walked so far, for messages
+    bool ok = true;
+    for (std::size_t k = 0; k < parts->size() && ok; ++k) {
+      const KeyPart& p = (*parts)[k];
+      const bool last = k + 1 == parts->size();
+      where += (where.empty() ? "" : ".") + p.name;
+      node = t->get(p.name);
+      if (!node && !p.index && !last) {
+        t->insert_or_assign(p.name, toml::table{});
+        node = t->get(p.name);
+      }
+      if (p.index) {
+        toml::array* arr = node ? node->as_array() : nullptr;
+        if (!arr) {
+          refuse(fmt::format("`{}` is not an array in the study, so it has no entry [{}]", where, *p.index),
+                 "add the entries to the study file first");
+          ok = false;
+          break;
+        }
+        if (*p.index >= arr->size()) {
+          refuse(fmt::format("`{}` has {} entries (numbered from 0), so it has no entry [{}]", where, arr->size(),
+                             *p.index),
+                 "");
+          ok = false;
+          break;
+        }
+        node = arr->get(*p.index);
+        where += fmt::format("[{}]", *p.index);
+      }
+      if (last) break;
+      if (auto* sub = node->as_table()) {
+        t = sub;
+        continue;
+      }
+      if (const auto* arr = node->as_array(); arr && !arr->empty() && arr->get(0)->is_table())
+        refuse(fmt::format("`{}` is an array of tables", where),
+               fmt::format("address one entry: --set {}[0].{}", where, (*parts)[k + 1].name));
+      else refuse(fmt::format("`{}` is {}, not a table", where, type_name(*node)), "");
       ok = false;
     }
-    // Walk/create the dotted path.
-    toml::table* t = root_.get();
-    std::string_view rest = key;
-    std::size_t dot;
-    while ((dot = rest.find('.')) != std::string_view::npos) {
-      const std::string part(rest.substr(0, dot));
-      auto* sub = t->get_as<toml::table>(part);
-      if (!sub) {
-        t->insert_or_assign(part, toml::table{});
-        sub = t->get_as<toml::table>(part);
+    if (!ok) continue;
+    // A whole table or array of tables is never replaced by a plain value.
+    const bool new_is_table = is_toml && parsed.get("v") && (parsed.get("v")->is_table() || parsed.get("v")->is_array());
+    if (node && !new_is_table) {
+      if (node->is_table()) {
+        refuse(fmt::format("`{}` is a table; set one of its keys", where), fmt::format("--set {}.KEY=VALUE", where));
+        continue;
       }
-      t = sub;
-      rest = rest.substr(dot + 1);
+      if (const auto* arr = node->as_array(); arr && !arr->empty() && arr->get(0)->is_table()) {
+        refuse(fmt::format("`{}` is an array of tables; set a key of one entry", where),
+               fmt::format("--set {}[0].KEY=VALUE", where));
+        continue;
+      }
     }
-    const std::string leaf(rest);
-    if (ok && parsed.contains("v")) {
-      t->insert_or_assign(leaf, *parsed.get("v"));
-    } else {
-      t->insert_or_assign(leaf, value);
-    }
-    overridden_.insert(key);
+    const KeyPart& leaf = parts->back();
+    auto assign = [&](const auto& v) {
+      if (leaf.index) {
+        toml::array* arr = t->get(leaf.name)->as_array();
+        arr->replace(arr->cbegin() + static_cast<std::ptrdiff_t>(*leaf.index), v);
+      } else {
+        t->insert_or_assign(leaf.name, v);
+      }
+    };
+    if (is_toml && parsed.contains("v")) assign(*parsed.get("v"));
+    else assign(value);
   }
 }
 
@@ -236,21 +492,24 @@ std::pair<int, int> Section::position(std::string_view key) const {
 }
 
 double Section::number(std::string_view key, std::optional<double> def, Bounds b) {
+  return checked_number(key, def, b, 1.0);
+}
+
+double Section::checked_number(std::string_view key, std::optional<double> def, const Bounds& b, double to_si) {
   const toml::node* n = get(key);
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   if (!n) {
-    if (def) return *def;
-    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = <number>`", key));
-    return nan;
+    if (!def)
+      st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = <number>`", excerpt(key)));
+    return fallback(def, b);
   }
   if (!n->is_number()) {
     st_->add_problem(n, key_path(key), fmt::format("expected a number, found {}", type_name(*n)), "");
-    return nan;
+    return fallback(def, b);
   }
-  const double v = n->value<double>().value_or(nan);
-  if (!b.contains(v)) {
-    st_->add_problem(n, key_path(key), fmt::format("value {:g} out of range: must be {}", v, b.text()), "");
-    return v;
+  const double v = n->value<double>().value_or(std::numeric_limits<double>::quiet_NaN());
+  if (std::string why = number_problem(v, b, to_si); !why.empty()) {
+    st_->add_problem(n, key_path(key), std::move(why), "");
+    return fallback(def, b);
   }
   return v;
 }
@@ -262,15 +521,17 @@ double Section::quantity(std::string_view key, Unit u, std::optional<double> def
   bu.lo = b.lo / u.to_si;
   bu.hi = b.hi / u.to_si;
   const std::optional<double> def_u = def ? std::optional<double>(*def / u.to_si) : std::nullopt;
-  return number(key, def_u, bu) * u.to_si;
+  return checked_number(key, def_u, bu, u.to_si) * u.to_si;
 }
 
 long long Section::integer(std::string_view key, std::optional<long long> def, long long lo, long long hi) {
   const toml::node* n = get(key);
+  // A value that fails its check is replaced by one in range (the default, else the bound nearest 0).
+  const long long safe = def ? *def : std::clamp(0LL, lo, hi);
   if (!n) {
     if (def) return *def;
-    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = <integer>`", key));
-    return 0;
+    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = <integer>`", excerpt(key)));
+    return safe;
   }
   long long v = 0;
   if (const auto* i = n->as_integer()) {
@@ -278,11 +539,15 @@ long long Section::integer(std::string_view key, std::optional<long long> def, l
   } else if (const auto* f = n->as_floating_point(); f && std::floor(f->get()) == f->get() && std::fabs(f->get()) < 9e15) {
     v = static_cast<long long>(f->get());
   } else {
-    st_->add_problem(n, key_path(key), fmt::format("expected an integer, found {}", type_name(*n)), "");
-    return 0;
+    st_->add_problem(n, key_path(key),
+                     n->is_floating_point() ? fmt::format("expected an integer, found {:g}", n->value_or(0.0))
+                                            : fmt::format("expected an integer, found {}", type_name(*n)),
+                     "");
+    return safe;
   }
   if (v < lo || v > hi) {
     st_->add_problem(n, key_path(key), fmt::format("value {} out of range: must be in [{}, {}]", v, lo, hi), "");
+    return safe;
   }
   return v;
 }
@@ -303,7 +568,7 @@ std::string Section::string(std::string_view key, std::optional<std::string> def
   const toml::node* n = get(key);
   if (!n) {
     if (def) return *def;
-    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = \"...\"`", key));
+    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = \"...\"`", excerpt(key)));
     return {};
   }
   if (const auto* s = n->as_string()) return s->get();
@@ -319,7 +584,7 @@ std::string Section::choice(std::string_view key, const std::vector<std::string>
   if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
     std::string all;
     for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
-    if (present) problem(key, fmt::format("'{}' is not one of: {}", v, all));
+    if (present) problem(key, fmt::format("'{}' is not one of: {}", excerpt(v), all));
     return allowed.empty() ? v : (def ? *def : allowed.front());
   }
   return v;
@@ -327,16 +592,29 @@ std::string Section::choice(std::string_view key, const std::vector<std::string>
 
 std::vector<double> Section::numbers(std::string_view key, std::optional<std::vector<double>> def, Bounds b,
                                      std::size_t min_count, std::size_t max_count) {
+  return checked_numbers(key, std::move(def), b, min_count, max_count, 1.0);
+}
+
+std::vector<double> Section::checked_numbers(std::string_view key, std::optional<std::vector<double>> def,
+                                             const Bounds& b, std::size_t min_count, std::size_t max_count,
+                                             double to_si) {
   const toml::node* n = get(key);
+  // A list that fails its count is padded or cut to a count it may have, so code that indexes it
+  // before finish() reports the problem stays in bounds.
+  auto fit = [&](std::vector<double> v) {
+    if (v.size() < min_count) v.resize(min_count, fallback(std::nullopt, b));
+    if (v.size() > max_count) v.resize(max_count);
+    return v;
+  };
   if (!n) {
     if (def) return *def;
-    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = [ ... ]`", key));
-    return {};
+    st_->add_problem(t_, key_path(key), "missing required key", fmt::format("add `{} = [ ... ]`", excerpt(key)));
+    return fit({});
   }
   const auto* arr = n->as_array();
   if (!arr) {
     st_->add_problem(n, key_path(key), fmt::format("expected an array of numbers, found {}", type_name(*n)), "");
-    return {};
+    return fit({});
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < arr->size(); ++i) {
@@ -346,10 +624,12 @@ std::vector<double> Section::numbers(std::string_view key, std::optional<std::ve
                        fmt::format("expected a number, found {}", type_name(*e)), "");
       continue;
     }
-    const double v = e->value<double>().value_or(0.0);
-    if (!b.contains(v))
-      st_->add_problem(e, fmt::format("{}[{}]", key_path(key), i),
-                       fmt::format("value {:g} out of range: must be {}", v, b.text()), "");
+    const double v = e->value<double>().value_or(std::numeric_limits<double>::quiet_NaN());
+    if (std::string why = number_problem(v, b, to_si); !why.empty()) {
+      st_->add_problem(e, fmt::format("{}[{}]", key_path(key), i), std::move(why), "");
+      out.push_back(fallback(std::nullopt, b));
+      continue;
+    }
     out.push_back(v);
   }
   if (out.size() < min_count || out.size() > max_count) {
@@ -358,6 +638,7 @@ std::vector<double> Section::numbers(std::string_view key, std::optional<std::ve
                          ? fmt::format("needs exactly {} values, has {}", min_count, out.size())
                          : fmt::format("needs {} to {} values, has {}", min_count, max_count, out.size()),
                      "");
+    return fit(std::move(out));
   }
   return out;
 }
@@ -372,7 +653,7 @@ std::vector<double> Section::quantities(std::string_view key, Unit u, std::optio
     du = *def;
     for (auto& x : *du) x /= u.to_si;
   }
-  auto v = numbers(key, du, bu, min_count, max_count);
+  auto v = checked_numbers(key, du, bu, min_count, max_count, u.to_si);
   for (auto& x : v) x *= u.to_si;
   return v;
 }

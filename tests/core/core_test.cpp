@@ -6,6 +6,7 @@
 
 #include "tdk/core/audit.hpp"
 #include "tdk/core/check.hpp"
+#include "tdk/core/error.hpp"
 #include "tdk/core/units.hpp"
 
 TEST(Audit, DifferenceAndVerdict) {
@@ -36,4 +37,28 @@ TEST(Check, MarginIsDistanceToNearestBound) {
 TEST(Units, ConversionsAreExact) {
   EXPECT_DOUBLE_EQ(tdk::units::to_deg(tdk::units::kPi), 180.0);
   EXPECT_DOUBLE_EQ(15 * tdk::units::r_per_min.to_si, tdk::units::kPi / 2);
+}
+
+// std::bad_alloc becomes a message naming what was being built.
+TEST(Errors, OutOfMemoryNamesWhatWasBeingBuilt) {
+  try {
+    tdk::building("the model matrix of Y (1000000 runs × 10 terms)", []() -> int { throw std::bad_alloc(); });
+    FAIL();
+  } catch (const tdk::RuntimeError& e) {
+    EXPECT_NE(std::string(e.what()).find("out of memory while building the model matrix"), std::string::npos);
+  }
+  EXPECT_EQ(tdk::building("x", [] { return 7; }), 7);
+}
+
+// A huge echoed value is cut to its start, never inside a UTF-8 character.
+TEST(Errors, ExcerptShortensLongValues) {
+  EXPECT_EQ(tdk::excerpt("short"), "short");
+  const std::string e = tdk::excerpt(std::string(10 << 20, 'x'), 80);
+  EXPECT_LT(e.size(), 120u);
+  EXPECT_NE(e.find("more bytes"), std::string::npos);
+  const std::string cjk = tdk::excerpt("中中中中", 4);  // 3-byte characters: cut after the first
+  EXPECT_EQ(cjk.substr(0, 3), "中");
+  EXPECT_EQ(cjk[3], static_cast<char>(0xE2));  // then the ellipsis
+  tdk::Problem p{"f.toml", 1, 2, "k", std::string(50000, 'v'), ""};
+  EXPECT_LT(p.str().size(), 2200u);
 }

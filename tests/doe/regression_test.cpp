@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
 #include "doe_helpers.hpp"
+#include "tdk/core/error.hpp"
 #include "tdk/doe/regression.hpp"
 
 namespace tdk::doe {
@@ -278,6 +280,71 @@ TEST_F(Seed003, StationaryPointHasZeroGradient) {
     EXPECT_NEAR((predict(r, a.data()) - predict(r, b.data())) / 2e-5, 0.0, 1e-7);
   }
   EXPECT_NEAR(predict(r, p.data()), r.canonical.y, 1e-10);
+}
+
+}  // namespace
+}  // namespace tdk::doe
+
+// The blocked factorisation (used above kOlsDenseRows runs) against the dense one.
+namespace tdk::doe {
+namespace {
+
+// NIST StRD Longley through the blocked path: the same certified digits as the dense path (the
+// corrected semi-normal refinement restores what dropping Q and the pivoting would cost).
+TEST(BlockedOls, LongleyMatchesCertifiedValues) {
+  const auto c = io::read_csv(test::testdata() / "longley.csv");
+  const Eigen::MatrixXd d = columns(c, {"y", "x1", "x2", "x3", "x4", "x5", "x6"});
+  Eigen::MatrixXd x(d.rows(), 7);
+  x.col(0).setOnes();
+  x.rightCols(6) = d.rightCols(6);
+  const LinearFit f = ols(x, d.col(0), {}, {}, /*dense_rows=*/0);
+  const auto cert = certified("longley_certified.csv");
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_GE(lre(f.beta(j), cert.at("B" + std::to_string(j))), 10) << "B" << j;
+    EXPECT_GE(lre(f.se(j), cert.at("sd_B" + std::to_string(j))), 10) << "sd_B" << j;
+  }
+  EXPECT_GE(lre(std::sqrt(f.mse), cert.at("residual_sd")), 11);
+  EXPECT_GE(lre(f.r2, cert.at("r2")), 11);
+}
+
+// Many blocks: every output of the blocked path equals the dense path's to rounding (1e-9
+// relative: both are backward stable on this well-conditioned quadratic model).
+TEST(BlockedOls, AgreesWithDenseOverManyBlocks) {
+  const Eigen::Index n = 3 * kOlsBlockRows + 123;
+  Eigen::MatrixXd x(n, 3);
+  Eigen::VectorXd y(n);
+  std::uint64_t g = 7;
+  auto u = [&] { return static_cast<double>((g = g * 6364136223846793005ULL + 1442695040888963407ULL) >> 11) * 0x1p-53; };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x(i, 0) = 2 * u() - 1, x(i, 1) = 2 * u() - 1, x(i, 2) = 2 * u() - 1;
+    y(i) = 3 + x(i, 0) - 2 * x(i, 1) * x(i, 2) + 0.5 * x(i, 2) * x(i, 2) + 0.1 * (u() - 0.5);
+  }
+  const auto terms = model_terms(3, ModelOrder::kQuadratic);
+  const Eigen::MatrixXd m = model_matrix(x, terms);
+  const LinearFit a = ols(m, y, {}, {}, n), b = ols(m, y, {}, {}, 0);
+  auto rel = [](const Eigen::VectorXd& p, const Eigen::VectorXd& q) { return (p - q).norm() / q.norm(); };
+  EXPECT_LT(rel(b.beta, a.beta), 1e-9);
+  EXPECT_LT(rel(b.se, a.se), 1e-9);
+  EXPECT_LT(rel(b.leverage, a.leverage), 1e-9);
+  EXPECT_LT(rel(b.residuals, a.residuals), 1e-9);
+  EXPECT_NEAR(b.sse, a.sse, 1e-9 * a.sse);
+  EXPECT_LT((b.xtx_inv - a.xtx_inv).norm() / a.xtx_inv.norm(), 1e-9);
+}
+
+TEST(BlockedOls, SingularDesignIsReported) {
+  Eigen::MatrixXd x(9000, 3);
+  for (Eigen::Index i = 0; i < x.rows(); ++i) x(i, 0) = 1, x(i, 1) = static_cast<double>(i % 7), x(i, 2) = 2 * x(i, 1);
+  const Eigen::VectorXd y = x.col(1);
+  EXPECT_THROW(ols(x, y, {"1", "A", "B"}, {}, 0), ModelError);
+}
+
+TEST(BlockedOls, CancellationIsPolled) {
+  const Eigen::MatrixXd x = Eigen::MatrixXd::Random(3 * kOlsBlockRows, 2);
+  const Eigen::VectorXd y = x.col(0);
+  std::atomic<bool> stop{true};
+  RunOptions run;
+  run.cancel = &stop;
+  EXPECT_THROW(ols(x, y, {}, run, 0), Cancelled);
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 // Errors: user-input problems (InputError, exit 2), runtime failures (RuntimeError, exit 1),
 // and TDK_ASSERT for programming bugs (active in debug builds only).
 #include <cassert>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tdk {
@@ -17,7 +19,8 @@ struct Problem {
   std::string key;
   std::string message;
   std::string hint;
-  /// "file:line:column: key: message (hint: ...)"
+  /// "file:line:column: key: message (hint: ...)"; a field longer than 2000 characters (a huge
+  /// value echoed back) is shortened to its start and end.
   std::string str() const;
 };
 
@@ -43,6 +46,24 @@ class Cancelled : public std::runtime_error {
  public:
   Cancelled() : std::runtime_error("interrupted") {}
 };
+
+/// Throws RuntimeError "out of memory while building <what>".
+[[noreturn]] void throw_out_of_memory(std::string_view what);
+
+/// Runs `f()`; a std::bad_alloc inside becomes a RuntimeError naming `what` was being built
+/// ("the model matrix of Y (1000000 × 10)"), so that the user learns which input was too large.
+template <class F>
+decltype(auto) building(std::string_view what, F&& f) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    throw_out_of_memory(what);
+  }
+}
+
+/// `s` for a message: at most `max_chars` bytes, longer text shortened to its start, "…" and the
+/// count of characters left out (a 10 MB value is not echoed whole). Never splits a UTF-8 character.
+std::string excerpt(std::string_view s, std::size_t max_chars = 80);
 
 }  // namespace tdk
 

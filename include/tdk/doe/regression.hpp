@@ -5,7 +5,9 @@
 // and the prediction interval for the mean of n confirmation runs.
 //
 // Least squares is solved by column-equilibrated Householder QR with column pivoting and one step
-// of iterative refinement (never the normal equations: NIST StRD Longley has cond(X) ~ 5e9).
+// of iterative refinement (never the normal equations: NIST StRD Longley has cond(X) ~ 5e9). Above
+// kOlsDenseRows runs the QR is built a block of rows at a time (only p × p and block-sized matrices
+// besides the data), refined by the corrected semi-normal equations.
 // p-values and intervals come from Boost.Math's exact F and t distributions.
 #include <stdexcept>
 #include <string>
@@ -13,6 +15,7 @@
 
 #include <Eigen/Dense>
 
+#include "tdk/core/run.hpp"
 #include "tdk/doe/model.hpp"
 
 namespace tdk::doe {
@@ -40,9 +43,16 @@ struct LinearFit {
   int rank = 0;
 };
 
+/// Runs up to which ols() factors the whole matrix at once; above, it works a block of
+/// kOlsBlockRows rows at a time (memory of a block, not of n × p; polls `run` for cancellation).
+inline constexpr Eigen::Index kOlsDenseRows = 20000;
+inline constexpr Eigen::Index kOlsBlockRows = 4096;
+
 /// Throws ModelError when X is rank deficient (names the first dependent column by `names`,
-/// when given) or has fewer rows than columns.
-LinearFit ols(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vector<std::string>& names = {});
+/// when given) or has fewer rows than columns; tdk::Cancelled when `run` is cancelled.
+/// `dense_rows`: the row count above which the blocked factorisation is used (tests lower it).
+LinearFit ols(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vector<std::string>& names = {},
+              const RunOptions& run = {}, Eigen::Index dense_rows = kOlsDenseRows);
 
 enum class SsType { kPartial, kSequential };
 const char* to_string(SsType s);
@@ -112,7 +122,7 @@ struct RegressionResult {
 /// Fits `spec.order` to y over the coded design x (runs × k). Throws ModelError on too few runs or
 /// a singular design matrix. Preconditions: x.cols() == factors.size(), x.rows() == y.size().
 RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const RegressionSpec& spec,
-                                    const std::string& response);
+                                    const std::string& response, const RunOptions& run = {});
 
 /// ŷ at coded point x.
 double predict(const RegressionResult& r, const double* x_coded);
@@ -139,6 +149,6 @@ struct FitSummaryRow {
 /// Linear, 2FI and quadratic compared on the same data (models that cannot be fitted are marked
 /// aliased). The suggestion: the highest order whose sequential p < 0.05.
 std::vector<FitSummaryRow> fit_summary(const Eigen::MatrixXd& x, const Eigen::VectorXd& y,
-                                       const std::vector<std::string>& factors);
+                                       const std::vector<std::string>& factors, const RunOptions& run = {});
 
 }  // namespace tdk::doe

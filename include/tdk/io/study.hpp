@@ -59,6 +59,12 @@ class Section {
  public:
   /// A number in the unit the key names; returns the value in SI. The key must end in
   /// "_<u.suffix>" (checked by TDK_ASSERT). Without a default the key is required.
+  ///
+  /// Every number reader checks that the value is finite, in `b`, and (on a side where `b` has no
+  /// bound) at most Study::kMaxMagnitude in SI. A value that fails is recorded as a problem and never
+  /// returned: the reader returns the default, else 1 or 0 or a bound, whichever is admissible (integers: in
+  /// [lo, hi]; lists: padded or cut to an admissible count), so code that runs before finish()
+  /// cannot index or divide by it.
   double quantity(std::string_view key, Unit u, std::optional<double> def = std::nullopt, Bounds b = {});
   /// A dimensionless number.
   double number(std::string_view key, std::optional<double> def = std::nullopt, Bounds b = {});
@@ -101,6 +107,10 @@ class Section {
   friend class Study;
   Section(Study* st, toml::table* t, std::string path) : st_(st), t_(t), path_(std::move(path)) {}
   const toml::node* get(std::string_view key);
+  // The readers behind number()/quantity() and numbers()/quantities(); `to_si` for the magnitude check.
+  double checked_number(std::string_view key, std::optional<double> def, const Bounds& b, double to_si);
+  std::vector<double> checked_numbers(std::string_view key, std::optional<std::vector<double>> def, const Bounds& b,
+                                      std::size_t min_count, std::size_t max_count, double to_si);
   Study* st_ = nullptr;
   toml::table* t_ = nullptr;  // null: absent optional section
   std::string path_;
@@ -108,6 +118,15 @@ class Section {
 
 class Study {
  public:
+  /// The deepest nesting of tables, dotted keys, arrays and inline tables a study may have (a real
+  /// study has a handful; the TOML parser recurses per level).
+  static constexpr int kMaxDepth = 64;
+  /// The largest study file read (a study is a page of keys; this is far above any real one).
+  static constexpr std::size_t kMaxFileBytes = std::size_t{16} << 20;
+  /// The largest magnitude a number may have in SI units where its reader gives no bound on that
+  /// side (above any length, time, force or modulus of the field; catches 1e308 and typos).
+  static constexpr double kMaxMagnitude = 1e15;
+
   /// Reads and parses a file; a TOML syntax error is an InputError with line and column.
   static Study load(const std::filesystem::path& file, const Overrides& overrides = {});
   /// Parses text; `name` stands for the file in messages.
