@@ -20,11 +20,11 @@
 #include <string_view>
 #include <vector>
 
-#include "../../src/app/doe_study.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/bench_case.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/stl.hpp"
+#include "tdk/doe/study.hpp"
 #include "tdk/io/csv.hpp"
 #include "tdk/io/study.hpp"
 
@@ -138,9 +138,9 @@ inline int doe_data(const std::uint8_t* d, std::size_t n) {
     io::Study st = io::Study::parse(
         "data = \"" + f.string() + "\"\nfactors = [\"A\", \"B\", \"C\"]\nresponses = [\"Y\"]\ncoded = true\n",
         "fuzz.toml");
-    const app::doe_detail::AnalyzeSpec s = app::doe_detail::parse_analyze(st.root(), st, {});
+    const doe::AnalyzeSpec s = doe::parse_analyze(st.root(), st, {});
     st.finish();
-    const app::doe_detail::Data data = app::doe_detail::read_data(s);
+    const doe::Data data = doe::read_data(s);
     doe::RegressionSpec rs;
     rs.factors = s.names;
     try {
