@@ -81,7 +81,8 @@ void add_globals(CLI::App& app, Globals& g) {
     CLI::Option* o = nullptr;
     if (f.name == "out") o = app.add_option(names, g.out, f.help);
     else if (f.name == "json") o = app.add_flag(names, g.json, f.help);
-    else if (f.name == "seed") o = app.add_option(names, g.seed, f.help);
+    // A negative seed would wrap to 2^64 - 1 silently: refused.
+    else if (f.name == "seed") o = app.add_option(names, g.seed, f.help)->check(CLI::NonNegativeNumber);
     else if (f.name == "threads") o = app.add_option(names, g.threads, f.help)->check(CLI::Range(1, 1024));
     else if (f.name == "quiet") o = app.add_flag(names, g.quiet, f.help);
     else if (f.name == "verbose") o = app.add_flag(names, g.verbose, f.help);

@@ -25,16 +25,6 @@ namespace u = tdk::units;
 using u::to_deg;
 using u::to_mm;
 
-std::string slug(const std::string& s, std::size_t k) {
-  std::string out;
-  for (char ch : s) {
-    if (std::isalnum(static_cast<unsigned char>(ch))) out += ch;
-    else if (!out.empty() && out.back() != '_') out += '_';
-  }
-  while (!out.empty() && out.back() == '_') out.pop_back();
-  return out.empty() ? fmt::format("schedule_{}", k + 1) : out;
-}
-
 Table schedule_table(const cam::Schedule& s, const cam::CamGeometry& g) {
   Table t({"t_s", "s_mm", "v_mm_per_s", "a_m_per_s2", "spacing_mm", "cam_angle_deg"});
   const auto smp = s.motion.sample(601);
@@ -229,7 +219,7 @@ VerbResult cam_verb(VerbContext& ctx, bool schedule_only) {
   {
     Output& o = ctx.out;
     for (std::size_t i = 0; i < r.schedules.size(); ++i)
-      o.csv(fmt::format("schedule_{}.csv", slug(r.schedules[i].spec.name, i)),
+      o.csv(fmt::format("schedule_{}.csv", cam::schedule_slug(r.schedules[i].spec.name, i)),
                   schedule_table(r.schedules[i], g));
     if (!r.schedules.empty()) {
       o.svg("schedule_displacement.svg", fs.svg());

@@ -49,6 +49,10 @@ CamGeometry parse_geometry(io::Section s);
 /// Reads the whole spec from the study (records every problem; the caller calls finish()).
 CamSpec parse_spec(io::Study& st);
 
+/// The file-name stem of schedule `k` (0-based) called `name`: its letters and digits joined by '_'
+/// ("schedule_<k+1>" when it has none). Two schedules with one stem are refused by parse_spec.
+std::string schedule_slug(const std::string& name, std::size_t k);
+
 /// What a cam run computes.
 struct CamRun {
   GrooveCurves curves;
