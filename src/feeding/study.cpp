@@ -71,16 +71,32 @@ void record(io::Section root, const std::vector<Problem>& problems) {
 bool overridden(const FeedParseOptions& opt, const std::string& key) {
   return std::find(opt.overridden.begin(), opt.overridden.end(), key) != opt.overridden.end();
 }
-}  // namespace
 
-FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
+// The paper prints "40 m/s²" in section 2.2 and "40 mm/s" in section 3.1.1: the unit of a is
+// therefore always explicit, and one of the two keys is read. A command-line value of one unit
+// replaces the study's value of the other.
+double lateral_acceleration(io::Section d, const FeedParseOptions& opt, double def) {
+  const std::string k_mm = "lateral_acceleration_mm_per_s2", k_m = "lateral_acceleration_m_per_s2";
+  bool a_mm = d.has(k_mm), a_m = d.has(k_m);
+  if (a_mm && a_m) {
+    const bool o_mm = overridden(opt, "device." + k_mm), o_m = overridden(opt, "device." + k_m);
+    if (o_mm != o_m) {
+      d.accept(o_mm ? k_m : k_mm);
+      (o_mm ? a_m : a_mm) = false;
+    } else {
+      d.problem(k_m, "both lateral_acceleration_mm_per_s2 and lateral_acceleration_m_per_s2 given", "keep one");
+    }
+  }
+  const io::Bounds pos = io::Bounds::positive();
+  if (a_m) return d.quantity(k_m, u::m_per_s2, std::nullopt, pos);
+  return d.quantity(k_mm, u::mm_per_s2, def, pos);
+}
+
+void parse_block(io::Section root, BlockSpec& B) {
   using io::Bounds;
-  FeedSpec s;
   const Bounds pos = Bounds::positive(), nonneg = Bounds::non_negative();
-
   // [block]: the substrate blocks (seed 003, section 2.1).
   io::Section b = root.section("block");
-  BlockSpec& B = s.block;
   B.edge = b.quantity("edge_mm", u::mm, B.edge, pos);
   B.edge_min = b.quantity("edge_min_mm", u::mm, B.edge_min, pos);
   B.edge_max = b.quantity("edge_max_mm", u::mm, B.edge_max, pos);
@@ -94,10 +110,13 @@ FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
   B.yield_force = b.quantity("yield_force_N", u::N, B.yield_force, pos);
   B.yield_cv = b.quantity("yield_force_cv_percent", u::percent, B.yield_cv, Bounds::closed(0.0, 0.5));
   B.lean_sd = b.quantity("lean_sd_deg", u::deg, B.lean_sd, Bounds::closed(0.0, u::kPi / 8.0));
+}
 
+void parse_device(io::Section root, const FeedParseOptions& opt, DeviceSpec& D) {
+  using io::Bounds;
+  const Bounds pos = Bounds::positive(), nonneg = Bounds::non_negative();
   // [device]: lateral stage, stop-bar linkage, longitudinal stage.
   io::Section d = root.section("device");
-  DeviceSpec& D = s.device;
   D.gravity = d.quantity("gravity_m_per_s2", u::m_per_s2, D.gravity, pos);
   D.tilt = d.quantity("tilt_deg", u::deg, D.tilt, Bounds::open(0.0, u::kPi / 2.0));
   D.tray_length = d.quantity("tray_length_mm", u::mm, D.tray_length, pos);
@@ -106,24 +125,7 @@ FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
   D.blocks_per_row = static_cast<int>(d.integer("blocks_per_row", D.blocks_per_row, 1, 1000));
   D.frame_bottom_height = d.quantity("frame_bottom_height_mm", u::mm, D.frame_bottom_height, nonneg);
   D.partition_height = d.quantity("partition_height_mm", u::mm, D.partition_height, pos);
-  // The paper prints "40 m/s²" in section 2.2 and "40 mm/s" in section 3.1.1: the unit of a is
-  // therefore always explicit, and one of the two keys is read. A command-line value of one unit
-  // replaces the study's value of the other.
-  const std::string k_mm = "lateral_acceleration_mm_per_s2", k_m = "lateral_acceleration_m_per_s2";
-  bool a_mm = d.has(k_mm), a_m = d.has(k_m);
-  if (a_mm && a_m) {
-    const bool o_mm = overridden(opt, "device." + k_mm), o_m = overridden(opt, "device." + k_m);
-    if (o_mm != o_m) {
-      d.accept(o_mm ? k_m : k_mm);
-      (o_mm ? a_m : a_mm) = false;
-    } else {
-      d.problem(k_m, "both lateral_acceleration_mm_per_s2 and lateral_acceleration_m_per_s2 given", "keep one");
-    }
-  }
-  if (a_m)
-    D.lateral_acceleration = d.quantity("lateral_acceleration_m_per_s2", u::m_per_s2, std::nullopt, pos);
-  else
-    D.lateral_acceleration = d.quantity("lateral_acceleration_mm_per_s2", u::mm_per_s2, D.lateral_acceleration, pos);
+  D.lateral_acceleration = lateral_acceleration(d, opt, D.lateral_acceleration);
   D.lateral_speed = d.quantity("lateral_speed_mm_per_s", u::mm_per_s, D.lateral_speed, pos);
   D.push_law = d.choice("push_law", push_law_names(), D.push_law);
   D.arm_length = d.quantity("arm_length_mm", u::mm, D.arm_length, pos);
@@ -138,7 +140,11 @@ FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
   D.interval = d.quantity("interval_s", u::s, D.interval, nonneg);
   D.stop_bar_time = d.quantity("stop_bar_time_s", u::s, D.stop_bar_time, nonneg);
   D.lines = static_cast<int>(d.integer("lines", D.lines, 1, 64));
+}
 
+void parse_pickup_paper_simulate(io::Section root, FeedSpec& s) {
+  using io::Bounds;
+  const Bounds nonneg = Bounds::non_negative(), pos = Bounds::positive();
   // [pickup]: the pick-up device.
   io::Section p = root.section("pickup");
   PickupSpec& P = s.pickup;
@@ -159,7 +165,15 @@ FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
   const std::string push = m.choice("push_balance", {"floor_support", "as_printed"},
                                     s.sim.push == PushModel::kAsPrinted ? "as_printed" : "floor_support");
   s.sim.push = push == "as_printed" ? PushModel::kAsPrinted : PushModel::kFloorSupport;
+}
 
+}  // namespace
+
+FeedSpec parse_feed_spec(io::Section root, const FeedParseOptions& opt) {
+  FeedSpec s;
+  parse_block(root, s.block);
+  parse_device(root, opt, s.device);
+  parse_pickup_paper_simulate(root, s);
   record(root, validate(s));
   if (opt.for_simulation) record(root, validate_for_simulation(s));
   return s;
