@@ -378,7 +378,7 @@ void belt_audit(const FeedSpec& spec, const Values& v, Audit& A) {
 LimitsResult evaluate_limits(const FeedSpec& spec) {
   const Values v = values_of(spec);
   LimitsResult r;
-  r.audit.source = "seed 003";
+  r.audit.source = "the feeding-device paper (Hu et al. 2022), section 2";
   r.derived = Table({"quantity", "unit", "value", "equation"});
   lateral_checks(spec, v, r.checks);
   belt_checks(spec, v, r);
