@@ -82,7 +82,8 @@ void add_globals(CLI::App& app, Globals& g) {
     CLI::Option* o = nullptr;
     if (f.name == "out") o = app.add_option(names, g.out, f.help);
     else if (f.name == "json") o = app.add_flag(names, g.json, f.help);
-    else if (f.name == "seed") o = app.add_option(names, g.seed, f.help);
+    // A negative seed would wrap to 2^64 - 1 silently: refused.
+    else if (f.name == "seed") o = app.add_option(names, g.seed, f.help)->check(CLI::NonNegativeNumber);
     else if (f.name == "threads") o = app.add_option(names, g.threads, f.help)->check(CLI::Range(1, 1024));
     else if (f.name == "quiet") o = app.add_flag(names, g.quiet, f.help);
     else if (f.name == "verbose") o = app.add_flag(names, g.verbose, f.help);
@@ -233,7 +234,8 @@ int run(const Chosen& chosen, const Globals& g) {
       if (!apply_flags(chosen, g, inv)) return 2;
       // Default out/<study>/<noun>-<verb>/: two verbs on one study never overwrite each other's files.
       const std::string stem = inv.study ? inv.study->stem().string() : chosen.cap;
-      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / (chosen.cap + "-" + chosen.verb)
+      const std::string sub = chosen.spec->shared_output ? chosen.cap : chosen.cap + "-" + chosen.verb;
+      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / sub
                                   : std::filesystem::path(g.out);
       r = tdk::app::run_verb(chosen.cap, chosen.verb, inv);
     }

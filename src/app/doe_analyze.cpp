@@ -100,10 +100,15 @@ Table optimum_table(const AnalyzeSpec& s, const json& o) {
 
 namespace {
 
+void poll(const RunOptions& run) {
+  if (run.cancelled()) throw Cancelled();
+}
+
 // What an analysis builds up: the result JSON, the report section, the summary text and the files.
 struct Analysis {
   const AnalyzeSpec& s;
   const Data& d;
+  const RunOptions& run;  // Ctrl-C / SIGTERM: polled between the steps and inside each least-squares fit
   json j = json::object();
   json responses = json::array();
   report::Section sec = {};
@@ -191,6 +196,7 @@ void range_method(Analysis& an) {
   an.sec.paragraph(fmt::format("Range analysis of {} runs, {} factors (levels as in {}).", d.x.rows(), s.factors.size(),
                                s.data_name));
   for (std::size_t r = 0; r < s.responses.size(); ++r) {
+    poll(an.run);
     const auto ra = doe::range_analysis(d.x, d.y[r], s.names, s.responses[r], s.pool);
     json rj = {{"name", s.responses[r]}, {"mean", ra.mean}, {"order", ra.order}, {"best_larger", ra.best_larger},
                {"best_smaller", ra.best_smaller}, {"anova", anova_json(ra.anova)}, {"anova_statement", ra.anova_statement},
@@ -248,10 +254,10 @@ json fit_json(const AnalyzeSpec& s, const Data& d, const doe::RegressionResult& 
 }
 
 // The fit summary of response r (linear, 2FI, quadratic, ...): JSON and table.
-std::pair<json, Table> fit_summary_of(const AnalyzeSpec& s, const Data& d, std::size_t r) {
+std::pair<json, Table> fit_summary_of(const AnalyzeSpec& s, const Data& d, std::size_t r, const RunOptions& run) {
   json sj = json::array();
   Table st_tab({"model", "seq_p", "lof_p", "std_dev", "r2", "adj_r2", "pred_r2", "press", "remark"});
-  for (const auto& row : doe::fit_summary(d.x, d.y[r], s.names)) {
+  for (const auto& row : doe::fit_summary(d.x, d.y[r], s.names, run)) {
     sj.push_back({{"model", doe::to_string(row.order)}, {"seq_ss", num(row.seq_ss)}, {"seq_df", row.seq_df},
                   {"seq_f", num(row.seq_f)}, {"seq_p", num(row.seq_p)}, {"lof_f", num(row.lof_f)},
                   {"lof_p", num(row.lof_p)}, {"std_dev", num(row.std_dev)}, {"r2", num(row.r2)},
@@ -293,7 +299,7 @@ void fit_section(Analysis& an, const doe::RegressionResult& f, const Table& st_t
   }
 }
 
-std::vector<doe::RegressionResult> fit_all(const AnalyzeSpec& s, const Data& d) {
+std::vector<doe::RegressionResult> fit_all(const AnalyzeSpec& s, const Data& d, const RunOptions& run) {
   doe::RegressionSpec rs;
   rs.factors = s.names;
   rs.order = s.order;
@@ -304,7 +310,7 @@ std::vector<doe::RegressionResult> fit_all(const AnalyzeSpec& s, const Data& d) 
   std::vector<doe::RegressionResult> fits;
   for (std::size_t r = 0; r < s.responses.size(); ++r) {
     try {
-      fits.push_back(doe::analyze_regression(d.x, d.y[r], rs, s.responses[r]));
+      fits.push_back(doe::analyze_regression(d.x, d.y[r], rs, s.responses[r], run));
     } catch (const doe::ModelError& e) {
       throw InputError(Problem{s.data_name, 0, 0, "responses." + s.responses[r], e.what(),
                                "add runs, choose a smaller model (--model linear|2fi) or check the factor columns"});
@@ -352,14 +358,14 @@ std::vector<double> optimisation(Analysis& an, const std::vector<doe::Regression
 void regression_method(Analysis& an) {
   const AnalyzeSpec& s = an.s;
   const Data& d = an.d;
-  const auto fits = fit_all(s, d);
+  const auto fits = fit_all(s, d, an.run);
   an.sec.paragraph(fmt::format("{} model in coded units over {} runs, {} sums of squares; {} data from {}.",
                                doe::to_string(s.order), d.x.rows(), doe::to_string(s.ss), s.responses.size(),
                                s.data_name));
   for (std::size_t r = 0; r < fits.size(); ++r) {
     const auto& f = fits[r];
     json rj = fit_json(s, d, f);
-    auto [sj, st_tab] = fit_summary_of(s, d, r);
+    auto [sj, st_tab] = fit_summary_of(s, d, r, an.run);
     rj["fit_summary"] = sj;
     an.responses.push_back(rj);
     fit_section(an, f, st_tab);
@@ -370,9 +376,12 @@ void regression_method(Analysis& an) {
                            f.fit.adj_r2, f.fit.pred_r2, f.anova.front().p, f.fit.pred_r2_warning ? " (pred R² warning)" : "");
   }
   std::vector<double> slice(s.factors.size(), 0.0);
+  poll(an.run);
   if (s.optimize) slice = optimisation(an, fits);
-  for (std::size_t r = 0; r < fits.size(); ++r)
+  for (std::size_t r = 0; r < fits.size(); ++r) {
+    poll(an.run);
     for (auto& p : regression_svgs(fits[r], d, static_cast<int>(r), s, slice, s.optimize)) an.svgs.push_back(p);
+  }
 }
 
 }  // namespace
@@ -381,8 +390,9 @@ VerbResult run_analyze(VerbContext& ctx) {
   AnalyzeSpec s = parse_analyze(ctx.study.root(), ctx.study, ctx.inv.options);
   ctx.study.finish();  // every key checked before anything runs or is written
   const Data d = read_data(s);
+  poll(ctx.inv.run);
   const std::string title = s.title.empty() ? fmt::format("doe analyze ({})", s.method) : s.title;
-  Analysis an{s, d, {{"method", s.method}, {"data", s.data_name}, {"runs", d.x.rows()}, {"factors", factors_json(s)}}};
+  Analysis an{s, d, ctx.inv.run, {{"method", s.method}, {"data", s.data_name}, {"runs", d.x.rows()}, {"factors", factors_json(s)}}};
   an.sec = report::Section("doe-" + (ctx.inv.study ? ctx.inv.study->stem().string() : std::string("analyze")), title);
   if (s.method == "range") range_method(an);
   else regression_method(an);
@@ -398,6 +408,7 @@ VerbResult run_analyze(VerbContext& ctx) {
     an.text += "audit: " + a.brief() + "\n";
   }
   for (const auto& [name, svg] : an.svgs) an.sec.figure(svg, name);
+  poll(ctx.inv.run);  // an interrupted analysis writes nothing
   for (const auto& [name, table] : an.csvs) ctx.out.csv(name, table);
   for (const auto& [name, svg] : an.svgs) ctx.out.svg(name, svg);
   VerbResult res;

@@ -23,6 +23,7 @@ const std::vector<Capability>& registry() {
       make_dem_capability(),
       make_planetary_capability(),
       make_feed_capability(),
+      make_sweep_capability(),
   };
   return r;
 }
@@ -172,8 +173,9 @@ VerbResult run_verb(const std::string& capability, const std::string& verb, cons
   if (!v)
     throw InputError(Problem{"", 0, 0, "", fmt::format("unknown verb '{} {}'", capability, verb),
                              fmt::format("see tdk {} --help", capability)});
-  if (v->body) return run_body(capability + " " + verb, *v, inv);
-  return v->run(inv);
+  // Where no inner step named what it was building when memory ran out, the verb is named.
+  return building(fmt::format("the results of `tdk {} {}` (the study needs more memory than there is)", capability, verb),
+                  [&] { return v->body ? run_body(capability + " " + verb, *v, inv) : v->run(inv); });
 }
 
 void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st,

@@ -116,16 +116,16 @@ TEST_F(Cli, PlannedRunSheetRoundTrips) {
   ASSERT_EQ(tdk("doe plan --design box_behnken --factors A,B,C --units mm,mm,deg --low '[5,45,80]' --high "
                 "'[25,55,140]' --responses y --centre_points 4 -q --seed 5 -o " + (dir / "p").string()).rc, 0);
   const auto sheet = io::read_csv(dir / "p" / "run_sheet.csv");
-  ASSERT_EQ(sheet.rows.size(), 16u);
+  ASSERT_EQ(sheet.row_count(), 16u);
   std::string csv;
   for (std::size_t c = 0; c < sheet.header.size(); ++c) csv += (c ? "," : "") + sheet.header[c];
   csv += "\n";
-  for (std::size_t i = 0; i < sheet.rows.size(); ++i) {
-    const double a = std::stod(sheet.rows[i][2]), b = std::stod(sheet.rows[i][3]), c = std::stod(sheet.rows[i][4]);
+  for (std::size_t i = 0; i < sheet.row_count(); ++i) {
+    const double a = std::stod(std::string(sheet.cell(i, 2))), b = std::stod(std::string(sheet.cell(i, 3))), c = std::stod(std::string(sheet.cell(i, 4)));
     // y = 10 + 2A − B + 0.5AB − 1.5A² + 0.3C, plus a small fixed disturbance so the residual is not zero.
-    const double e = 0.01 * (static_cast<double>((std::stoi(sheet.rows[i][1]) * 7) % 5) - 2.0);
+    const double e = 0.01 * (static_cast<double>((std::stoi(std::string(sheet.cell(i, 1))) * 7) % 5) - 2.0);
     const double y = 10 + 2 * a - b + 0.5 * a * b - 1.5 * a * a + 0.3 * c + e;
-    for (std::size_t k = 0; k + 1 < sheet.header.size(); ++k) csv += sheet.rows[i][k] + ",";
+    for (std::size_t k = 0; k + 1 < sheet.header.size(); ++k) csv += std::string(sheet.cell(i, k)) + ",";
     csv += fmt::format("{}\n", y);
   }
   write("filled.csv", csv);
