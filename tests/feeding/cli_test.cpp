@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -165,7 +166,16 @@ TEST(FeedCli, OneSigtermStopsALongSimulationWithinASecondWithExit130) {
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, TDK_CLI_PATH, &fa, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&fa);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  // Wait until tdk handles SIGTERM (Linux: the SigCgt mask in /proc), so that a slow start under the
+  // sanitizers cannot end it by the default action; then let it run into the simulation.
+  auto handles_sigterm = [pid] {
+    std::ifstream st("/proc/" + std::to_string(pid) + "/status");
+    for (std::string line; std::getline(st, line);)
+      if (line.rfind("SigCgt:", 0) == 0) return ((std::stoull(line.substr(7), nullptr, 16) >> (SIGTERM - 1)) & 1u) != 0;
+    return false;
+  };
+  for (int k = 0; k < 500 && !handles_sigterm(); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const auto t0 = std::chrono::steady_clock::now();
   ::kill(pid, SIGTERM);
   int status = 0;
@@ -173,7 +183,9 @@ TEST(FeedCli, OneSigtermStopsALongSimulationWithinASecondWithExit130) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_LT(ms, 1000.0);  // one signal stops the run within 1 s
+  // One signal stops the run within 1 s (the release build takes ~0.05 s); the sanitizer build, whose
+  // every replicate runs ~20 times slower, gets 3 s.
+  EXPECT_LT(ms, std::getenv("TDK_SANITIZED") ? 3000.0 : 1000.0);
   EXPECT_FALSE(fs::exists(dir / "o" / "summary.json"));
 }
 }  // namespace
