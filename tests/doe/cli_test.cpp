@@ -18,7 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-using test::CliRun;
+using ::tdk::test::CliRun;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p);
@@ -36,7 +36,7 @@ class Cli : public ::testing::Test {
     fs::create_directories(dir);
   }
   void TearDown() override { fs::remove_all(dir); }
-  CliRun tdk(const std::string& args) { return test::run_tdk(args); }
+  CliRun tdk(const std::string& args) { return ::tdk::test::run_tdk(args); }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir / name) << text; }
   fs::path dir;
 };
@@ -64,6 +64,15 @@ TEST_F(Cli, Seed003JsonHasTheIssuesKeys) {
   for (const char* k : {"coded", "actual", "predicted", "overall_desirability", "desirability", "confirmation"})
     EXPECT_TRUE(o.contains(k)) << k;
   EXPECT_TRUE(j.contains("optimum_default_bounds"));
+  // The default-bounds optimum lies on the ridge where Y1 just stays at d = 1; the simplex polish
+  // alone stopped at D = 0.926654 (10.70, 49.88, 135.77). Another search (the one quoted in the
+  // issue that reported this) finds D = 0.926662 at (10.651, 49.868, 135.820): the ridge polish must
+  // reach it, to the precision that search was quoted to (1e-6 in D, 0.001 in the factors).
+  const auto& od = j.at("optimum_default_bounds");
+  EXPECT_GE(od.at("overall_desirability").get<double>(), 0.926662 - 1e-6);
+  EXPECT_NEAR(od.at("actual").at("X1").get<double>(), 10.651, 1e-3);
+  EXPECT_NEAR(od.at("actual").at("X2").get<double>(), 49.868, 1e-3);
+  EXPECT_NEAR(od.at("actual").at("X3").get<double>(), 135.820, 1e-3);
   EXPECT_TRUE(fs::exists(dir / "o" / "summary.json"));
   EXPECT_TRUE(fs::exists(dir / "o" / "Y1_percent_contour_X1_X2.svg"));
 }

@@ -17,7 +17,7 @@ inline std::filesystem::path testdata() { return std::filesystem::path(TDK_TESTD
 
 /// Columns of a CSV as a matrix.
 inline Eigen::MatrixXd columns(const io::CsvData& c, const std::vector<std::string>& names) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(c.rows.size()), static_cast<Eigen::Index>(names.size()));
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(c.row_count()), static_cast<Eigen::Index>(names.size()));
   for (std::size_t j = 0; j < names.size(); ++j) {
     const auto v = c.numbers(names[j]);
     for (std::size_t i = 0; i < v.size(); ++i) m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = v[i];
@@ -29,7 +29,7 @@ inline Eigen::MatrixXd columns(const io::CsvData& c, const std::vector<std::stri
 inline std::map<std::string, double> certified(const std::string& file) {
   const auto c = io::read_csv(testdata() / file);
   std::map<std::string, double> m;
-  for (const auto& r : c.rows) m[r[0]] = std::stod(r[1]);
+  for (std::size_t r = 0; r < c.row_count(); ++r) m[std::string(c.cell(r, 0))] = std::stod(std::string(c.cell(r, 1)));
   return m;
 }
 

@@ -156,13 +156,23 @@ inline int stl(const std::uint8_t* d, std::size_t n) {
   return expect_input_errors([&] { dem::parse_stl(bytes(d, n), "fuzz.stl", 1e-3); });
 }
 
-/// The DEM checkpoint loader. The study tag is taken from the input itself (bytes 8..15, after the
-/// magic), so that inputs get past the tag check to the arrays behind it.
+/// The DEM checkpoint decoder, against a model of two materials, six plane walls and no meshes.
+/// The input is a checkpoint without its checksum: the harness takes the study tag from bytes 8..15
+/// (after the magic) and appends the FNV-1a checksum, so that inputs get past both checks to the
+/// arrays and indices behind them (which is where a damaged file could do harm).
 inline int checkpoint(const std::uint8_t* d, std::size_t n) {
+  static const dem::Model model = [] {
+    dem::Model m;
+    m.materials = {dem::Material{"a", 1500.0, 5e6, 0.3}, dem::Material{"b", 7800.0, 2e11, 0.3}};
+    for (int w = 0; w < 6; ++w) m.walls.push_back({"w" + std::to_string(w), {0, 0, 0}, {0, 0, 1}, 0, {}});
+    return m;
+  }();
   std::uint64_t tag = 0;
   if (n >= 16) std::memcpy(&tag, d + 8, sizeof tag);
-  const auto f = scratch(".ckpt", bytes(d, n));
-  return expect_input_errors([&] { dem::load_checkpoint(f, tag); });
+  std::string bytes_with_sum(bytes(d, n));
+  const std::uint64_t sum = io::fnv1a64(bytes_with_sum);
+  bytes_with_sum.append(reinterpret_cast<const char*>(&sum), sizeof sum);
+  return expect_input_errors([&] { dem::decode_checkpoint(bytes_with_sum, tag, model, "fuzz.ckpt"); });
 }
 
 struct Harness {
