@@ -60,6 +60,8 @@ tdk_module(plot core)
 tdk_module(report core)
 tdk_module(doe core io optim plot)
 tdk_module(dem core io)
+# Sweeps of any study over a design, calibration (no mechanism: a run is a study file and a command).
+tdk_module(sweep core io doe)
 # Shared data.
 tdk_module(tray core io)
 # Mechanisms.
@@ -68,7 +70,7 @@ tdk_module(planetary core io gears kinematics optim plot)
 tdk_module(feeding core io kinematics doe plot)
 tdk_module(thin core kinematics tray)
 # The registry and the command line's glue.
-tdk_module(app core kinematics optim gears io plot report doe dem tray cam planetary feeding thin)
+tdk_module(app core kinematics optim gears io plot report doe dem sweep tray cam planetary feeding thin)
 
 # Every folder under src/ is a module declared above.
 file(GLOB dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -85,6 +87,21 @@ foreach(t ${TDK_OBJECT_TARGETS})
   list(APPEND TDK_OBJECTS $<TARGET_OBJECTS:${t}>)
 endforeach()
 add_library(tdk ${TDK_OBJECTS})
+# `tdk sweep --mpi`: OpenMPI when it is there (optional; ./dev deps installs it). Only the sweep
+# module sees MPI's headers and flags; without MPI, src/sweep/mpi.cpp builds its stubs.
+if(TDK_WITH_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(tdk_sweep PRIVATE MPI::MPI_CXX)
+    set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/sweep/mpi.cpp
+                                PROPERTIES COMPILE_DEFINITIONS TDK_WITH_MPI=1)
+    target_link_libraries(tdk PRIVATE MPI::MPI_CXX)
+    message(STATUS "tdk sweep: MPI ${MPI_CXX_VERSION}")
+  else()
+    message(STATUS "tdk sweep: no MPI found; --mpi disabled")
+  endif()
+endif()
 add_library(tdk::tdk ALIAS tdk)
 target_include_directories(tdk PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(tdk PUBLIC ${TDK_THIRD_PARTY} PRIVATE tdk::options)
