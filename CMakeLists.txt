@@ -33,6 +33,16 @@ find_package(Boost 1.74 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
+# Open CASCADE (LGPL-2.1 with exception, linked dynamically) for the STEP and STL solids. Optional:
+# without it tdk builds and the CAD writers that need it report that they are not available.
+option(TDK_WITH_OCCT "STEP/STL solids through Open CASCADE (ON when found)" ON)
+if(TDK_WITH_OCCT)
+  find_package(OpenCASCADE QUIET COMPONENTS FoundationClasses ModelingData ModelingAlgorithms Visualization ApplicationFramework DataExchange)
+  if(NOT OpenCASCADE_FOUND)
+    message(STATUS "Open CASCADE not found: STEP/STL solids disabled")
+    set(TDK_WITH_OCCT OFF)
+  endif()
+endif()
 
 # Git revision for run.json provenance (configure time; "unknown" outside a checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

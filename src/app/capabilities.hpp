@@ -11,4 +11,5 @@ Capability make_tray_capability();
 Capability make_needle_capability();
 Capability make_feed_capability();
 Capability make_dem_capability();
+Capability make_gear_capability();
 }  // namespace tdk::app

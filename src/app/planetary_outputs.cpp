@@ -142,6 +142,17 @@ void simulate_and_write(const PlanetarySpec& spec, const TrainDesign& d, const s
                                        : "",
                             c.concave_ranges.empty() ? "" : fmt::format(" [{} concave part(s)]", c.concave_ranges.size()));
   }
+  // Tooth checks (tdk gear): a buildable train needs teeth that exist, mesh and can be made.
+  std::string teeth_text;
+  try {
+    const gear_detail::TrainTeeth teeth = gear_detail::train_teeth(g, spec.teeth);
+    for (const auto& c : teeth.checks.to_checks().checks) checks.add(c);
+    teeth_text = teeth.text;
+    j["teeth"] = teeth.json;
+  } catch (const RuntimeError& e) {
+    checks.add(make_check("teeth.generation", "teeth can be cut on the four gears", "", 0.0, 1.0, 1.0, e.what()));
+    teeth_text = fmt::format("teeth: cannot be cut: {}\n", e.what());
+  }
   const ToleranceResult tr = tolerance_study(dd, g, t, spec.planting, spec.tol);
   pass = checks.all_pass();
   std::string failing;
@@ -198,6 +209,7 @@ void simulate_and_write(const PlanetarySpec& spec, const TrainDesign& d, const s
                           to_deg(g.stage1.driven.turn), to_deg(g.stage2.driven.turn), g.gear2_turn_ks1 / (2 * std::numbers::pi));
   r.text += fmt::format("gear cutting at module {:.2f} mm, pressure angle {:.0f}°: {}\n", to_mm(spec.module),
                         to_deg(spec.pressure_angle), cut_text);
+  r.text += teeth_text;
   r.section.checks(checks, "Requirements (seed 002, §1.2.1 and Table 4) and gear checks");
   Table tol({"metric", "unit", "mean", "std", "min", "max"});
   auto tolrow = [&](const char* name, const char* unit, const Spread& s, double f) {

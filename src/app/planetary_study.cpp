@@ -215,6 +215,7 @@ PlanetarySpec parse_spec(io::Study& st, const Invocation& inv) {
   s.tol.arm_gyration_radius = tl.quantity("arm_gyration_radius_mm", u::mm, 0.0, io::Bounds::non_negative());
   s.tol.pressure_angle = s.pressure_angle;  // [gears] pressure_angle_deg: Δj = 2 Δa tan α
   s.tol.seed = inv.run.seed;
+  s.teeth = gear_detail::parse_teeth(root.section("teeth"), s.module, s.pressure_angle, s.tol.backlash);
   // A given design (simulate).
   if (root.has("design")) {
     io::Section d = root.section("design");

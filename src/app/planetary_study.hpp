@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "gear_train.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/planetary/buildable.hpp"
 #include "tdk/planetary/metrics.hpp"
@@ -28,6 +29,7 @@ struct PlanetarySpec {
   bool has_design = false;        ///< a [design] section was given (simulate)
   planetary::TrainDesign design;
   std::vector<double> fourier;
+  gear_detail::TeethSpec teeth;   ///< [teeth]: tooth generation and checks (tdk gear, and the buildable verdict)
 };
 
 /// Reads every key (records problems in the study; the caller calls finish()).

@@ -19,6 +19,7 @@ const std::vector<Capability>& registry() {
       make_doe_capability(),
       make_dem_capability(),
       make_planetary_capability(),
+      make_gear_capability(),
       make_feed_capability(),
   };
   return r;

@@ -1,0 +1,57 @@
+// Speed of tooth generation and checks on the four gears of the planting-mechanism paper's train
+// (the requirements design in tests/gears/testdata) and of its STEP export.
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "../src/app/gear_train.hpp"
+#include "../src/app/planetary_study.hpp"
+#include "tdk/io/step.hpp"
+
+namespace {
+
+using namespace tdk;
+
+struct Train {
+  planetary::TrainDesign design;
+  planetary::TrainGears gears;
+  app::gear_detail::TeethSpec teeth;
+};
+
+const Train& train() {
+  static const Train t = [] {
+    app::Invocation inv;
+    io::Study st = io::Study::load(std::filesystem::path(TDK_SOURCE_DIR) /
+                                   "tests/gears/testdata/seed002_requirements_design.toml");
+    const auto spec = app::planetary_detail::parse_spec(st, inv);
+    st.finish();
+    Train r;
+    r.design = planetary::evaluate_design(spec.poses, spec.design, spec.fourier, spec.build).design;
+    r.gears = planetary::build_gears(r.design);
+    r.teeth = spec.teeth;
+    return r;
+  }();
+  return t;
+}
+
+// All four gears: generation, closure, phasing and every tooth check (both collision sweeps included).
+void BM_Seed002TeethAndChecks(benchmark::State& s) {
+  const Train& t = train();
+  for (auto _ : s) benchmark::DoNotOptimize(app::gear_detail::train_teeth(t.gears, t.teeth));
+}
+BENCHMARK(BM_Seed002TeethAndChecks)->Unit(benchmark::kMillisecond);
+
+// The STEP export of the whole assembly (four gears, carrier, arm), written to a temporary folder.
+void BM_Seed002StepExport(benchmark::State& s) {
+  const Train& t = train();
+  const auto tt = app::gear_detail::train_teeth(t.gears, t.teeth);
+  const auto dir = std::filesystem::temp_directory_path() / "tdk_bench_gears";
+  std::filesystem::create_directories(dir);
+  const auto parts = app::gear_detail::train_parts(tt, t.design, t.teeth);
+  for (auto _ : s) io::write_step(dir / "train.step", parts);
+}
+BENCHMARK(BM_Seed002StepExport)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,57 @@
+#pragma once
+// Solids for CAD: plates extruded from closed outlines (gears, carriers, arms), written as STEP
+// AP214 (one named product per part) and STL, through Open CASCADE (LGPL-2.1 with exception,
+// linked dynamically; optional at build time: `occt_available()` says whether it is there). STEP
+// and STL are written in millimetres; every coordinate given here is in metres. Files are written
+// to a temporary name and renamed when complete.
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tdk::io {
+
+using Loop = std::vector<std::array<double, 2>>;  ///< closed polygon (m), last point not repeated
+
+/// A plate: `outer` minus `holes`, extruded along +z from z0 by `thickness`, then turned by
+/// `rotation` about the z axis and moved by (x, y). Loops in any orientation.
+struct Prism {
+  std::string name;  ///< the product name in the STEP file
+  Loop outer;
+  std::vector<Loop> holes;
+  double z0 = 0.0;          ///< m
+  double thickness = 0.01;  ///< m, > 0
+  double x = 0.0, y = 0.0;  ///< placement, m
+  double rotation = 0.0;    ///< rad
+};
+
+/// True when tdk was built with Open CASCADE.
+bool occt_available();
+
+/// Writes the parts as one STEP AP214 file (an assembly of named solids). Throws tdk::RuntimeError
+/// without Open CASCADE or when a solid cannot be built.
+void write_step(const std::filesystem::path& path, const std::vector<Prism>& parts);
+/// Writes the parts as one binary STL, triangulated with the given chordal deflection (m).
+void write_stl(const std::filesystem::path& path, const std::vector<Prism>& parts, double deflection = 1e-5);
+
+/// A STEP file read back through Open CASCADE.
+struct StepReadBack {
+  int solids = 0;
+  bool valid = false;                 ///< BRepCheck_Analyzer on the whole shape
+  double volume = 0.0;                ///< m³
+  std::vector<double> solid_volumes;  ///< m³, in file order
+};
+StepReadBack read_step(const std::filesystem::path& path);
+
+/// An STL file's topology (tdk's own reader, ASCII or binary): watertight when every edge, with
+/// vertices merged by exact coordinates, is shared by exactly two triangles in opposite directions.
+struct StlCheck {
+  std::size_t triangles = 0;
+  std::size_t open_edges = 0;  ///< edges used once
+  std::size_t bad_edges = 0;   ///< edges used more than twice or twice in the same direction
+  bool watertight = false;
+  double volume = 0.0;  ///< enclosed volume by the divergence theorem, m³ (file in mm)
+};
+StlCheck check_stl(const std::filesystem::path& path);
+
+}  // namespace tdk::io

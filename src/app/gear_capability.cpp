@@ -1,0 +1,108 @@
+// `tdk gear`: teeth on the noncircular gears of a planetary design (the design.toml that
+// `tdk planetary synth` writes, or any planetary study with a [design] section), by simulated
+// generation, with every tooth check, the outline DXF, the meshing animations and the STEP/STL solids.
+//   teeth  profiles (CSV, DXF), checks, animations
+//   check  the checks only (exit 3 when a tooth check fails)
+//   cad    everything, plus train.step and train.stl (carrier, arm and the four gears as one assembly)
+#include <chrono>
+
+#include <fmt/format.h>
+
+#include "capabilities.hpp"
+#include "gear_train.hpp"
+#include "planetary_study.hpp"
+#include "tdk/core/units.hpp"
+#include "tdk/io/output.hpp"
+
+namespace tdk::app {
+
+namespace {
+
+using namespace gear_detail;
+
+enum class Mode { kTeeth, kCheck, kCad };
+
+VerbResult run_gear(const Invocation& inv, Mode mode) {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::Study st = load_study(inv);
+  planetary_detail::PlanetarySpec spec = planetary_detail::parse_spec(st, inv);
+  if (!spec.has_design)
+    st.root().problem("design", "tdk gear needs a planetary design: a [design] section",
+                      "run `tdk planetary synth STUDY.toml` and give the design.toml it writes");
+  const TeethSpec teeth = spec.teeth;
+  st.finish();
+  const planetary::BuildableResult b = planetary::evaluate_design(spec.poses, spec.design, spec.fourier, spec.build);
+  const planetary::TrainGears g = planetary::build_gears(b.design, spec.legacy_ks1 ? 1.0 : 0.0);
+  if (std::abs(g.stage1.driven.turn - 2 * units::kPi) > 1e-6 || std::abs(g.stage2.driven.turn - 2 * units::kPi) > 1e-6)
+    throw RuntimeError(
+        "the design's gears do not close (gear 2 or the planet does not turn once per carrier turn): no teeth "
+        "can be cut on them");
+  const TrainTeeth tt = train_teeth(g, teeth);
+  VerbResult r;
+  r.json = tt.json;
+  r.text = tt.text;
+  r.section = report::Section("gear-teeth", "seed 002: teeth on the noncircular gears (simulated generation)");
+  r.section.paragraph(tt.text);
+  teeth_report(tt, teeth, r.section);
+  if (inv.write_files) {
+    io::OutputDir out(inv.out_dir, {.bom = inv.bom});
+    out.write_csv("tooth_checks.csv", tt.checks.to_checks().to_table());
+    std::vector<std::string> extra;
+    if (mode != Mode::kCheck) write_teeth_files(tt, b.design, teeth, out, mode == Mode::kCad, extra);
+    for (const auto& f : out.files()) r.files.push_back(f);
+    for (const auto& f : extra) {
+      if (f.find(' ') == std::string::npos)
+        r.files.push_back(f);
+      else
+        r.text += "note: " + f + "\n";
+    }
+  }
+  r.exit_code = tt.checks.all_pass() ? 0 : 3;
+  r.text += tt.checks.all_pass() ? "teeth: every tooth check passes\n"
+                                 : "teeth: the design FAILS its tooth checks (exit 3)\n";
+  write_standard_files(inv,
+                       mode == Mode::kTeeth   ? "gear teeth"
+                       : mode == Mode::kCheck ? "gear check"
+                                              : "gear cad",
+                       st, r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return r;
+}
+
+FlagSpec key_flag(std::string name, std::string help) {
+  FlagSpec f;
+  f.name = name;
+  f.help = std::move(help);
+  f.key = "teeth." + name;
+  return f;
+}
+
+}  // namespace
+
+Capability make_gear_capability() {
+  Capability c;
+  c.name = "gear";
+  c.help = "Teeth on noncircular gears by simulated generation (rack or shaper cutter), tooth checks, DXF/STEP/STL";
+  c.report_title = "Noncircular gear teeth (Litvin et al. 2009)";
+  const std::vector<FlagSpec> flags = {
+      key_flag("cutter", "rack (hob, default) | shaper"),
+      key_flag("shaper_teeth", "teeth of the shaper cutter (≥ 12)"),
+      key_flag("profile_shift", "profile shift coefficient x of the driver gears (the driven get −x)"),
+      key_flag("backlash_mm", "circumferential backlash allowance per mesh"),
+      key_flag("closure", "module (adjust the module to close the tooth count, default) | scale (scale the curves)"),
+      key_flag("face_width_mm", "gear face width (CAD)"),
+      key_flag("bore_diameter_mm", "bore of every gear (0: none)")};
+  c.verbs.push_back(Verb{"teeth",
+                         "Generate the tooth profiles of the design's four gears, check them, write CSV/DXF and the "
+                         "meshing animations",
+                         flags, [](const Invocation& i) { return run_gear(i, Mode::kTeeth); }});
+  c.verbs.push_back(Verb{"check",
+                         "Tooth checks only: undercut, pointed teeth, interference, contact ratio, concave parts, rim "
+                         "(exit 3 when one fails)",
+                         flags, [](const Invocation& i) { return run_gear(i, Mode::kCheck); }});
+  c.verbs.push_back(
+      Verb{"cad", "Everything of `teeth`, plus train.step (AP214) and train.stl: the four gears, carrier and arm",
+           flags, [](const Invocation& i) { return run_gear(i, Mode::kCad); }});
+  return c;
+}
+
+}  // namespace tdk::app

@@ -1,0 +1,221 @@
+#include "tdk/io/step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "tdk/core/error.hpp"
+
+#ifdef TDK_HAVE_OCCT
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <BRep_Builder.hxx>
+#include <GProp_GProps.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Reader.hxx>
+#include <STEPControl_Writer.hxx>
+#include <ShapeFix_Face.hxx>
+#include <StlAPI_Writer.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Wire.hxx>
+#include <gp_Ax1.hxx>
+#include <gp_Trsf.hxx>
+#endif
+
+namespace tdk::io {
+
+namespace {
+
+constexpr double kMm = 1000.0;
+
+double signed_area(const Loop& l) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < l.size(); ++k) {
+    const auto& p = l[k];
+    const auto& q = l[(k + 1) % l.size()];
+    a += p[0] * q[1] - p[1] * q[0];
+  }
+  return 0.5 * a;
+}
+
+std::filesystem::path temp_of(const std::filesystem::path& p) {
+  std::filesystem::path t = p;
+  t += ".tmp";
+  return t;
+}
+
+void commit(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw RuntimeError(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
+}
+
+#ifdef TDK_HAVE_OCCT
+// A closed polygonal wire in mm, counter-clockwise when `ccw`, else clockwise.
+TopoDS_Wire wire_of(const Loop& l, bool ccw) {
+  Loop v = l;
+  if ((signed_area(v) > 0) != ccw) std::reverse(v.begin(), v.end());
+  BRepBuilderAPI_MakePolygon poly;
+  for (const auto& p : v) poly.Add(gp_Pnt(p[0] * kMm, p[1] * kMm, 0.0));
+  poly.Close();
+  if (!poly.IsDone()) throw RuntimeError("STEP: a loop does not make a wire (fewer than 3 distinct points?)");
+  return poly.Wire();
+}
+
+TopoDS_Shape solid_of(const Prism& p) {
+  if (p.outer.size() < 3 || !(p.thickness > 0))
+    throw RuntimeError(fmt::format("STEP: part '{}' has no outline or thickness", p.name));
+  BRepBuilderAPI_MakeFace mf(wire_of(p.outer, true), true);
+  for (const Loop& h : p.holes) mf.Add(wire_of(h, false));
+  if (!mf.IsDone()) throw RuntimeError(fmt::format("STEP: part '{}': the outline does not make a planar face", p.name));
+  ShapeFix_Face fix(mf.Face());
+  fix.Perform();
+  const TopoDS_Face face = fix.Face();
+  BRepPrimAPI_MakePrism prism(face, gp_Vec(0.0, 0.0, p.thickness * kMm));
+  if (!prism.IsDone()) throw RuntimeError(fmt::format("STEP: part '{}': the extrusion failed", p.name));
+  gp_Trsf rot, mov;
+  rot.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), p.rotation);
+  mov.SetTranslation(gp_Vec(p.x * kMm, p.y * kMm, p.z0 * kMm));
+  BRepBuilderAPI_Transform placed(prism.Shape(), mov * rot, true);
+  return placed.Shape();
+}
+#endif
+
+}  // namespace
+
+#ifdef TDK_HAVE_OCCT
+bool occt_available() { return true; }
+
+void write_step(const std::filesystem::path& path, const std::vector<Prism>& parts) {
+  STEPControl_Writer w;
+  Interface_Static::SetCVal("write.step.schema", "AP214IS");
+  Interface_Static::SetCVal("write.step.unit", "MM");
+  for (const Prism& p : parts) {
+    Interface_Static::SetCVal("write.step.product.name", p.name.c_str());
+    if (w.Transfer(solid_of(p), STEPControl_AsIs) != IFSelect_RetDone)
+      throw RuntimeError(fmt::format("STEP: part '{}' could not be transferred", p.name));
+  }
+  const auto tmp = temp_of(path);
+  if (w.Write(tmp.string().c_str()) != IFSelect_RetDone)
+    throw RuntimeError(fmt::format("STEP: cannot write {}", path.string()));
+  commit(tmp, path);
+}
+
+void write_stl(const std::filesystem::path& path, const std::vector<Prism>& parts, double deflection) {
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  for (const Prism& p : parts) b.Add(c, solid_of(p));
+  BRepMesh_IncrementalMesh mesh(c, deflection * kMm, false, 0.5, false);
+  StlAPI_Writer w;
+  w.ASCIIMode() = false;
+  const auto tmp = temp_of(path);
+  if (!w.Write(c, tmp.string().c_str())) throw RuntimeError(fmt::format("STL: cannot write {}", path.string()));
+  commit(tmp, path);
+}
+
+StepReadBack read_step(const std::filesystem::path& path) {
+  StepReadBack r;
+  STEPControl_Reader rd;
+  if (rd.ReadFile(path.string().c_str()) != IFSelect_RetDone)
+    throw RuntimeError(fmt::format("STEP: cannot read {}", path.string()));
+  rd.TransferRoots();
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  for (int k = 1; k <= rd.NbShapes(); ++k) b.Add(c, rd.Shape(k));
+  r.valid = BRepCheck_Analyzer(c).IsValid();
+  for (TopExp_Explorer e(c, TopAbs_SOLID); e.More(); e.Next()) {
+    GProp_GProps g;
+    BRepGProp::VolumeProperties(e.Current(), g);
+    r.solid_volumes.push_back(g.Mass() * 1e-9);  // mm³ -> m³
+    r.volume += g.Mass() * 1e-9;
+    ++r.solids;
+  }
+  return r;
+}
+#else
+bool occt_available() { return false; }
+void write_step(const std::filesystem::path&, const std::vector<Prism>&) {
+  throw RuntimeError("STEP export needs Open CASCADE: this tdk was built without it (TDK_WITH_OCCT)");
+}
+void write_stl(const std::filesystem::path&, const std::vector<Prism>&, double) {
+  throw RuntimeError("STL solids need Open CASCADE: this tdk was built without it (TDK_WITH_OCCT)");
+}
+StepReadBack read_step(const std::filesystem::path&) {
+  throw RuntimeError("reading STEP needs Open CASCADE: this tdk was built without it (TDK_WITH_OCCT)");
+}
+#endif
+
+StlCheck check_stl(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RuntimeError(fmt::format("STL: cannot open {}", path.string()));
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  using V3 = std::array<float, 3>;
+  std::vector<std::array<V3, 3>> tri;
+  const bool ascii = data.compare(0, 5, "solid") == 0 && data.find("facet") != std::string::npos;
+  if (ascii) {
+    std::istringstream s(data);
+    std::string w;
+    std::array<V3, 3> t{};
+    int k = 0;
+    while (s >> w)
+      if (w == "vertex") {
+        s >> t[k][0] >> t[k][1] >> t[k][2];
+        if (++k == 3) tri.push_back(t), k = 0;
+      }
+  } else {
+    if (data.size() < 84) throw RuntimeError(fmt::format("STL: {} is too short", path.string()));
+    std::uint32_t n;
+    std::memcpy(&n, data.data() + 80, 4);
+    if (data.size() < 84 + 50ull * n) throw RuntimeError(fmt::format("STL: {} is truncated", path.string()));
+    for (std::uint32_t i = 0; i < n; ++i) {
+      std::array<V3, 3> t;
+      for (int k = 0; k < 3; ++k) std::memcpy(t[k].data(), data.data() + 84 + 50ull * i + 12 + 12 * k, 12);
+      tri.push_back(t);
+    }
+  }
+  StlCheck c;
+  c.triangles = tri.size();
+  std::map<V3, std::uint32_t> id;
+  auto vid = [&](const V3& v) { return id.emplace(v, static_cast<std::uint32_t>(id.size())).first->second; };
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+  double vol = 0.0;
+  for (const auto& t : tri) {
+    const std::uint32_t a = vid(t[0]), b = vid(t[1]), d = vid(t[2]);
+    if (a == b || b == d || a == d) continue;  // degenerate sliver: no edges
+    directed[{a, b}]++;
+    directed[{b, d}]++;
+    directed[{d, a}]++;
+    const double x0 = t[0][0], y0 = t[0][1], z0 = t[0][2], x1 = t[1][0], y1 = t[1][1], z1 = t[1][2], x2 = t[2][0],
+                 y2 = t[2][1], z2 = t[2][2];
+    vol += (x0 * (y1 * z2 - z1 * y2) - y0 * (x1 * z2 - z1 * x2) + z0 * (x1 * y2 - y1 * x2)) / 6.0;
+  }
+  for (const auto& [e, n] : directed) {
+    const auto it = directed.find({e.second, e.first});
+    const int back = it == directed.end() ? 0 : it->second;
+    if (n == 1 && back == 0) ++c.open_edges;
+    if (n > 1 || (n == 1 && back > 1)) ++c.bad_edges;
+  }
+  c.watertight = c.triangles > 0 && c.open_edges == 0 && c.bad_edges == 0;
+  c.volume = vol * 1e-9;
+  return c;
+}
+
+}  // namespace tdk::io

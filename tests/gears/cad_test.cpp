@@ -1,0 +1,87 @@
+// Solids of generated gears read back through Open CASCADE (valid, volume = face width × area) and
+// the STL checked watertight by tdk's own reader.
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "tdk/gears/generation.hpp"
+#include "tdk/gears/mesh.hpp"
+#include "tdk/io/step.hpp"
+
+using namespace tdk;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tdk_gears_cad_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+io::Loop loop_of(const std::vector<gears::P2>& v) {
+  io::Loop l;
+  for (const auto& q : v) l.push_back({q.x, q.y});
+  return l;
+}
+}  // namespace
+
+TEST(GearSolids, StepReadsBackValidWithFaceWidthTimesArea) {
+  if (!io::occt_available()) GTEST_SKIP() << "built without Open CASCADE";
+  // An elliptical gear (a = 25 mm, e = 0.2, m = 2 mm) with a 10 mm bore and a 3 × 1.4 mm keyway.
+  std::vector<double> ratio(720);
+  for (std::size_t j = 0; j < ratio.size(); ++j) ratio[j] = gears::ellipse_ratio(0.2, 2 * std::numbers::pi * j / 720.0);
+  const gears::PitchPair pp = gears::pitch_pair(ratio, 0.05);
+  gears::GenerationSpec g;
+  const gears::Centrode c(pp.driver);
+  const gears::GearTeeth t = gears::generate_teeth(c, 23, g);
+  gears::Bore b{0.010, 0.003, 0.0014, 0.0};
+  const auto bore = gears::bore_outline(b);
+  const double area = gears::polygon_area(t.outline) - gears::polygon_area(bore);
+  ASSERT_GT(area, 0.0);
+  io::Prism p;
+  p.name = "ellipse";
+  p.outer = loop_of(t.outline);
+  p.holes.push_back(loop_of(bore));
+  p.thickness = 0.012;
+  p.x = 0.1;
+  p.rotation = 0.3;
+  const fs::path step = tmp("gear.step"), stl = tmp("gear.stl");
+  io::write_step(step, {p});
+  const io::StepReadBack rb = io::read_step(step);
+  EXPECT_EQ(rb.solids, 1);
+  EXPECT_TRUE(rb.valid);
+  // The bound is 0.1 %; the solid is the polygon itself, so only the STEP's rounding remains.
+  EXPECT_NEAR(rb.volume, p.thickness * area, 1e-3 * p.thickness * area);
+  EXPECT_NEAR(rb.volume, p.thickness * area, 1e-6 * p.thickness * area);
+  io::write_stl(stl, {p});
+  const io::StlCheck sc = io::check_stl(stl);
+  EXPECT_TRUE(sc.watertight) << sc.open_edges << " open, " << sc.bad_edges << " bad edges";
+  EXPECT_GT(sc.triangles, 4 * t.outline.size());
+  // Float32 millimetre coordinates: 1e-5 relative.
+  EXPECT_NEAR(sc.volume, p.thickness * area, 1e-4 * p.thickness * area);
+}
+
+TEST(GearSolids, StlCheckerFindsAHole) {
+  // A tetrahedron with one face missing is not watertight (three open edges).
+  const fs::path f = tmp("open.stl");
+  {
+    std::FILE* o = std::fopen(f.string().c_str(), "w");
+    std::fputs("solid t\n", o);
+    const float v[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const int faces[3][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}};
+    for (const auto& fc : faces) {
+      std::fputs("facet normal 0 0 0\nouter loop\n", o);
+      for (int k : fc) std::fprintf(o, "vertex %g %g %g\n", v[k][0], v[k][1], v[k][2]);
+      std::fputs("endloop\nendfacet\n", o);
+    }
+    std::fputs("endsolid t\n", o);
+    std::fclose(o);
+  }
+  const io::StlCheck c = io::check_stl(f);
+  EXPECT_EQ(c.triangles, 3u);
+  EXPECT_EQ(c.open_edges, 3u);
+  EXPECT_FALSE(c.watertight);
+}

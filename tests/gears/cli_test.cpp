@@ -1,0 +1,85 @@
+// `tdk gear` end to end: the DXF read by ezdxf (zero audit errors, one closed outline per gear layer),
+// STEP/STL written and read back, bad input caught with nothing written.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tdk/io/step.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+struct CliRun {
+  int rc = -1;
+  std::string out;
+};
+CliRun run(const std::string& cmd_tail, bool cli = true) {
+  CliRun r;
+  const std::string cmd = (cli ? std::string(TDK_CLI_PATH) + " " : std::string()) + cmd_tail + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
+  const int st = pclose(p);
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+fs::path tmp(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("tdk_gear_cli_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+const std::string kDesign = std::string(TDK_TESTDATA_DIR) + "/seed002_requirements_design.toml";
+const std::string kCoarse = " --set buildable.final_samples=720";
+}  // namespace
+
+TEST(GearCli, CadWritesADxfEzdxfAuditsCleanAndSolidsThatReadBack) {
+  const fs::path out = tmp("cad");
+  const CliRun r = run("gear cad " + kDesign + kCoarse + " -q -o " + out.string());
+  ASSERT_TRUE(r.rc == 0 || r.rc == 3) << r.out;
+  ASSERT_TRUE(fs::exists(out / "gear_outlines.dxf")) << r.out;
+  EXPECT_TRUE(fs::exists(out / "mesh_stage1.svg"));
+  EXPECT_TRUE(fs::exists(out / "teeth_planet4.csv"));
+  if (run("/usr/bin/python3 -c 'import ezdxf'", false).rc == 0) {
+    const std::string py =
+        "import ezdxf, sys\n"
+        "doc = ezdxf.readfile(sys.argv[1])\n"
+        "a = doc.audit()\n"
+        "layers = {}\n"
+        "for e in doc.modelspace().query('POLYLINE'):\n"
+        "    layers.setdefault(e.dxf.layer, []).append(e.is_closed)\n"
+        "print(len(a.errors), sorted(layers), [len(v) for k, v in sorted(layers.items())], all(all(v) for v in "
+        "layers.values()))\n";
+    std::ofstream(out / "audit.py") << py;
+    const CliRun a =
+        run("/usr/bin/python3 " + (out / "audit.py").string() + " " + (out / "gear_outlines.dxf").string(), false);
+    ASSERT_EQ(a.rc, 0) << a.out;
+    // Zero audit errors; four gear layers; per layer the outline and the bore loop, both closed.
+    EXPECT_EQ(a.out, "0 ['GEAR2', 'GEAR3', 'PLANET4', 'SUN1'] [2, 2, 2, 2] True\n");
+  }
+  if (tdk::io::occt_available()) {
+    const auto rb = tdk::io::read_step(out / "train.step");
+    EXPECT_EQ(rb.solids, 6);  // four gears, carrier, arm
+    EXPECT_TRUE(rb.valid);
+    EXPECT_TRUE(tdk::io::check_stl(out / "train.stl").watertight);
+  }
+}
+
+TEST(GearCli, AStudyWithoutADesignIsAnInputErrorAndWritesNothing) {
+  const fs::path out = tmp("bad");
+  const fs::path study = out.parent_path() / "nodesign.toml";
+  std::ofstream(study) << "[teeth]\ncutter = \"rack\"\nface_width_mm = -3\n";
+  const CliRun r = run("gear check " + study.string() + " -o " + out.string());
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("face_width_mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("design"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+}
