@@ -284,6 +284,86 @@ struct Placed {
   P2 x;
 };
 
+// Where the envelope of a straight flank folds back (the undercut's swallowtail), its velocity along
+// the cutter's flank changes sign (Litvin & Fuentes 2004, §6.3: the generated curve has a singular
+// point). The fold can be far shorter than the flank's sampling, so for each flank half the sign of
+// f(h) = dX/dh · (the flank's direction in the gear) is checked at every sample, the singular height
+// found by bisection, and the flank below it resampled densely, so that the fillet's crossing of the
+// folded part is resolved.
+template <class PlaceX, class Frame>
+bool refine_folds(std::vector<ToolPoint>& tool, PlaceX&& place_x, Frame&& frame) {
+  bool folded = false;
+  for (int side : {-1, 1}) {
+    std::vector<std::size_t> idx;  // this half's flank points, in tool order
+    for (std::size_t k = 0; k < tool.size(); ++k)
+      if (tool[k].side == side && !std::isnan(tool[k].tag)) idx.push_back(k);
+    if (idx.size() < 3) continue;
+    const ToolPoint& a = tool[idx.front()];
+    const ToolPoint& b = tool[idx.back()];
+    const double ha = a.tag, hb = b.tag;
+    auto at = [&](double h) {  // the straight flank at height h
+      ToolPoint t = a;
+      const double w = (h - ha) / (hb - ha);
+      t.q = a.q + w * (b.q - a.q);
+      t.tag = h;
+      return t;
+    };
+    const P2 dq = (1.0 / (hb - ha)) * (b.q - a.q);  // dq/dh
+    const double d = 1e-6 * std::abs(hb - ha);
+    auto f = [&](double h) {
+      const auto [t, n] = frame(at(h));
+      const P2 dg = dq.x * t + dq.y * n;
+      return dot(place_x(at(h + d)) - place_x(at(h - d)), dg);
+    };
+    const double h_low = std::min(ha, hb), h_high = std::max(ha, hb);
+    if (f(h_low + d) > 0.0) continue;  // regular down to the fillet
+    // The singular height: f > 0 above it, ≤ 0 below.
+    double lo = h_low + d, hi = h_high - d;
+    if (f(hi) <= 0.0) continue;  // folded everywhere: nothing to resolve
+    for (int it = 0; it < 40; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (f(mid) > 0.0 ? hi : lo) = mid;
+    }
+    const double hs = hi;
+    // Resample from a little above the singular height down to the fillet: 32 points.
+    const double top = std::min(h_high, hs + 0.05 * (h_high - h_low));
+    folded = true;
+    std::vector<ToolPoint> dense;
+    for (int q = 0; q <= 32; ++q) dense.push_back(at(top + (h_low - top) * q / 32.0));  // downwards
+    // The start of the fillet, too: its envelope leaves the fold fast. The arc through the flank's
+    // last point and the first fillet point (centre c, radius ρ; ρ = 0 for a sharp corner) is
+    // sampled at geometric steps of the normal's turn.
+    const std::size_t kb = ha > hb ? idx.back() + 1 : idx.front() - 1;  // first fillet point
+    if (kb < tool.size() && std::isnan(tool[kb].tag)) {
+      const ToolPoint& e = ha > hb ? b : a;  // the flank's lowest point
+      const ToolPoint& g1 = tool[kb];
+      const double dn = norm(g1.n - e.n);
+      const double rho = dn > 0 ? norm(g1.q - e.q) / dn : 0.0;
+      const P2 cc = e.q - rho * e.n;
+      const double a0 = std::atan2(e.n.y, e.n.x), a1 = std::atan2(g1.n.y, g1.n.x);
+      const double turn = std::remainder(a1 - a0, 2 * kPi);
+      for (double fr : {1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3}) {
+        const double an = a0 + fr * turn;
+        ToolPoint t = g1;
+        t.n = {std::cos(an), std::sin(an)};
+        t.q = cc + rho * t.n;
+        dense.push_back(t);
+      }
+    }
+    std::vector<ToolPoint> out;
+    const bool down = ha > hb;  // the lower half runs down the flank, the upper half up it
+    if (!down) std::reverse(dense.begin(), dense.end());  // the fillet start then comes first
+    for (std::size_t k = 0; k < tool.size(); ++k) {
+      const bool drop = tool[k].side == side && !std::isnan(tool[k].tag) && tool[k].tag < top;
+      if (!down && k == idx.front()) out.insert(out.end(), dense.begin(), dense.end());
+      if (!drop) out.push_back(tool[k]);
+      if (down && k == idx.back()) out.insert(out.end(), dense.begin(), dense.end());
+    }
+    tool.swap(out);
+  }
+  return folded;
+}
+
 }  // namespace
 
 GearTeeth generate_teeth(const Centrode& c, int z, const GenerationSpec& g) {
@@ -353,6 +433,11 @@ GearTeeth generate_teeth(const Centrode& c, int z, const GenerationSpec& g) {
     if (!fits)
       throw RuntimeError(fmt::format("the rack cutter's tip radius {:.3f}·m does not fit its tooth (module {:.4f} mm)",
                                      g.tooth.tip_radius, m * 1e3));
+    bool folded = false;
+    if (rack) folded = refine_folds(tool, [&](const ToolPoint& t) { return place(t, sj).x; }, [&](const ToolPoint& t) {
+      const auto f = c.at(place(t, sj).s);
+      return std::pair{f.t, f.n};
+    });
     std::vector<Placed> pl(tool.size());
     for (std::size_t k = 0; k < tool.size(); ++k) pl[k] = place(tool[k], sj);
     if (pl.front().s > pl.back().s) {  // traverse the space in increasing s
@@ -372,6 +457,7 @@ GearTeeth generate_teeth(const Centrode& c, int z, const GenerationSpec& g) {
     Space& sp = out.spaces[static_cast<std::size_t>(j)];
     sp.s = sj;
     sp.undercut_area = remove_loops(G.v);
+    sp.undercut = folded || sp.undercut_area > 1e-9 * m * m;
     // Clip: the first crossing of the tip curve from the start, the last from the end.
     std::vector<P2> tip(tip_samples + 1);
     std::vector<double> ts(tip_samples + 1);

@@ -83,7 +83,7 @@ void gear_checks(const std::string& name, const Centrode& c, const GearTeeth& g,
     for (int j = 0; j < z; ++j) {
       const double a = g.spaces[static_cast<std::size_t>(j)].undercut_area;
       worst = std::max(worst, a);
-      if (a > 1e-9 * m * m) {
+      if (g.spaces[static_cast<std::size_t>(j)].undercut) {
         const auto [t0, t1] = teeth_of_space(g, j, spec.tooth_at_start);
         add_unique(k.failing, t0);
         add_unique(k.failing, t1);
@@ -92,7 +92,7 @@ void gear_checks(const std::string& name, const Centrode& c, const GearTeeth& g,
     std::sort(k.failing.begin(), k.failing.end());
     k.value = worst * 1e6;
     k.lower = 0.0;
-    k.upper = 1e-9 * m * m * 1e6;
+    k.upper = 0.0;
     k.pass = k.failing.empty();
     k.note = fmt::format("undercut teeth: {}", list_teeth(k.failing));
     out.checks.push_back(k);

@@ -108,7 +108,7 @@ TEST(EllipticalGears, UndercutFollowsTheLocalRadiusOfCurvature) {
     const double p = c.length() / z;
     int undercut = 0;
     for (const Space& s : t.spaces) {
-      if (s.undercut_area <= 1e-9 * t.module * t.module) continue;
+      if (!s.undercut) continue;
       ++undercut;
       // Only near the ends of the major axis (s = 0 and s = L/2): within two pitches.
       const double d0 = std::min(std::abs(s.s), std::abs(c.length() - s.s));

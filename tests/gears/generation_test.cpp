@@ -119,8 +119,9 @@ TEST(ToothGeneration, CircularPairOfRatioTwoHasTheTextbookContactRatio) {
   EXPECT_EQ(p.driven_teeth, z2);
   const double eps = involute_contact_ratio(z1, z2, m, kAlpha, 1.0);
   EXPECT_NEAR(eps, 1.66, 0.03);  // the familiar value of a 24/48 pair
-  // The tip crossings are interpolated on flank chords 0.08 m long: 1e-4.
-  for (double e : p.contact_ratio) EXPECT_NEAR(e, eps, 1e-4);
+  // The tip crossings are interpolated on flank chords 0.08·m long and on the tip curve's chords
+  // (each ≈ 0.2 µm of rack height): 5e-4 of the contact ratio.
+  for (double e : p.contact_ratio) EXPECT_NEAR(e, eps, 5e-4);
   // Zero backlash, conjugate involutes: they touch but do not penetrate beyond the chords' sagitta.
   for (double d : p.penetration) EXPECT_LT(d, 1e-6);
   for (const auto& c : p.checks.checks) EXPECT_TRUE(c.pass) << c.gear << " " << c.id << " " << c.note;
@@ -132,13 +133,16 @@ TEST(ToothGeneration, UndercutAppearsBelowTheRackLimit) {
   for (int z : {12, 14, 16, 17}) {
     GenerationSpec g;
     const GearTeeth t = generate_teeth(Centrode::circle(0.5 * m * z), z, g);
-    for (const Space& s : t.spaces) EXPECT_GT(s.undercut_area, 1e-9 * m * m) << z;
+    for (const Space& s : t.spaces) {
+      EXPECT_TRUE(s.undercut) << z;
+      EXPECT_GT(s.undercut_area, 0.0) << z;
+    }
     EXPECT_TRUE(polygon_is_simple(t.outline)) << z;
   }
   for (int z : {18, 20, 30}) {
     GenerationSpec g;
     const GearTeeth t = generate_teeth(Centrode::circle(0.5 * m * z), z, g);
-    for (const Space& s : t.spaces) EXPECT_EQ(s.undercut_area, 0.0) << z;
+    for (const Space& s : t.spaces) EXPECT_FALSE(s.undercut) << z;
   }
   // A shift moves the limit: x_min = h/m − z sin²α/2 = 0.298 for z = 12: undercut at 0.28, clear at 0.32.
   for (double x : {0.28, 0.32}) {
@@ -147,7 +151,7 @@ TEST(ToothGeneration, UndercutAppearsBelowTheRackLimit) {
     const GearTeeth t = generate_teeth(Centrode::circle(0.5 * m * 12), 12, g);
     for (const Space& s : t.spaces) {
       if (x < 0.3) {
-        EXPECT_GT(s.undercut_area, 1e-9 * m * m);
+        EXPECT_TRUE(s.undercut);
       } else {
         EXPECT_EQ(s.undercut_area, 0.0);
       }
