@@ -14,7 +14,7 @@ target_link_libraries(tdk
 target_compile_definitions(tdk PUBLIC TDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TDK_WITH_OCCT)  # io/step.cpp: solids, STEP AP214 and STL through Open CASCADE
   target_include_directories(tdk SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-  target_link_libraries(tdk PRIVATE TKSTEP TKSTEPBase TKXSBase TKSTL TKMesh TKPrim TKTopAlgo TKShHealing TKBRep TKGeomBase TKG3d TKG2d TKMath TKernel)
+  target_link_libraries(tdk PRIVATE TKSTEP TKSTEPBase TKXSBase TKSTL TKMesh TKPrim TKGeomAlgo TKTopAlgo TKShHealing TKBRep TKGeomBase TKG3d TKG2d TKMath TKernel)
   target_compile_definitions(tdk PUBLIC TDK_HAVE_OCCT=1)
 endif()
 # The DEM force kernel: no errno from sqrt and no FP traps assumed (so its batched loop, whose

@@ -97,6 +97,17 @@ void gear_checks(const std::string& name, const Centrode& c, const GearTeeth& g,
     k.note = fmt::format("undercut teeth: {}", list_teeth(k.failing));
     out.checks.push_back(k);
   }
+  // The outline must be one simple closed loop (what a DXF, a wire-cutter and a solid need); it is
+  // not where the cutter cannot generate the centrode (concave parts) and the spaces overlap.
+  {
+    ToothCheck k = tooth_check("outline", name, "the outline is one simple closed loop (no self-intersection)", "");
+    k.value = polygon_is_simple(g.outline) ? 1.0 : 0.0;
+    k.lower = 1.0;
+    k.upper = 1.0;
+    k.pass = k.value == 1.0;
+    k.note = k.pass ? "simple" : "the outline crosses itself: no solid or DXF loop can be made from it";
+    out.checks.push_back(k);
+  }
   // Pointed teeth: top land ≥ k·m.
   {
     ToothCheck k = tooth_check("pointed", name, fmt::format("smallest top land (≥ {:.2f}·m)", lim.min_top_land), "mm");

@@ -14,7 +14,16 @@
 #include "tdk/core/error.hpp"
 
 #ifdef TDK_HAVE_OCCT
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <GeomAPI_PointsToBSpline.hxx>
+#include <TColgp_Array1OfPnt.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <TColgp_HArray1OfPnt.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
@@ -67,15 +76,65 @@ void commit(const std::filesystem::path& tmp, const std::filesystem::path& path)
 }
 
 #ifdef TDK_HAVE_OCCT
-// A closed polygonal wire in mm, counter-clockwise when `ccw`, else clockwise.
+// Open CASCADE prints transfer statistics on stdout; a library does not print.
+void quiet() {
+  static const bool done = [] {
+    Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+    return true;
+  }();
+  (void)done;
+}
+
+// A closed wire in mm through the loop's points, counter-clockwise when `ccw`: the loop is cut at its
+// corners (a turn of more than 15° between segments) and each run between two corners is one edge
+// (two points: a line). A generated gear of ~2000 points becomes ~2 edges per tooth, so the solid,
+// its STEP file and its checks stay small (one planar edge per point took minutes to check).
+// Each run is a least-squares cubic B-spline within 0.5 µm of its points.
 TopoDS_Wire wire_of(const Loop& l, bool ccw) {
   Loop v = l;
   if ((signed_area(v) > 0) != ccw) std::reverse(v.begin(), v.end());
-  BRepBuilderAPI_MakePolygon poly;
-  for (const auto& p : v) poly.Add(gp_Pnt(p[0] * kMm, p[1] * kMm, 0.0));
-  poly.Close();
-  if (!poly.IsDone()) throw RuntimeError("STEP: a loop does not make a wire (fewer than 3 distinct points?)");
-  return poly.Wire();
+  const std::size_t n = v.size();
+  if (n < 3) throw RuntimeError("STEP: a loop has fewer than 3 points");
+  auto turn = [&](std::size_t k) {
+    const auto& a = v[(k + n - 1) % n];
+    const auto& b = v[k];
+    const auto& c = v[(k + 1) % n];
+    const double ux = b[0] - a[0], uy = b[1] - a[1], wx = c[0] - b[0], wy = c[1] - b[1];
+    return std::abs(std::atan2(ux * wy - uy * wx, ux * wx + uy * wy));
+  };
+  std::vector<std::size_t> corners;
+  for (std::size_t k = 0; k < n; ++k)
+    if (turn(k) > 15.0 * 3.14159265358979323846 / 180.0) corners.push_back(k);
+  if (corners.empty()) corners = {0, n / 3, 2 * n / 3};  // a smooth loop (a bore): three runs
+  BRepBuilderAPI_MakeWire mw;
+  for (std::size_t c = 0; c < corners.size(); ++c) {
+    const std::size_t k0 = corners[c], k1 = corners[(c + 1) % corners.size()];
+    const std::size_t len = (k1 + n - k0) % n == 0 ? n : (k1 + n - k0) % n;
+    std::vector<gp_Pnt> pts;
+    for (std::size_t q = 0; q <= len; ++q) {
+      const auto& p = v[(k0 + q) % n];
+      const gp_Pnt g(p[0] * kMm, p[1] * kMm, 0.0);
+      // Points closer than 2 µm (refinements of the generation near an undercut) are merged;
+      // the run's last point (a corner) is always kept.
+      if (pts.empty() || pts.back().Distance(g) > 2e-3)
+        pts.push_back(g);
+      else if (q == len && pts.size() > 1)
+        pts.back() = g;
+    }
+    if (pts.size() < 2) continue;
+    if (pts.size() == 2) {
+      mw.Add(BRepBuilderAPI_MakeEdge(pts[0], pts[1]).Edge());
+      continue;
+    }
+    TColgp_Array1OfPnt ap(1, static_cast<int>(pts.size()));
+    for (std::size_t q = 0; q < pts.size(); ++q) ap.SetValue(static_cast<int>(q) + 1, pts[q]);
+    // A least-squares cubic B-spline within 0.5 µm of every point, its ends on the corners.
+    GeomAPI_PointsToBSpline fit(ap, 3, 8, GeomAbs_C2, 5e-4);
+    if (!fit.IsDone()) throw RuntimeError("STEP: a B-spline through an outline's points could not be built");
+    mw.Add(BRepBuilderAPI_MakeEdge(fit.Curve()).Edge());
+  }
+  if (!mw.IsDone()) throw RuntimeError("STEP: the outline's edges do not make a closed wire");
+  return mw.Wire();
 }
 
 TopoDS_Shape solid_of(const Prism& p) {
@@ -103,6 +162,7 @@ TopoDS_Shape solid_of(const Prism& p) {
 bool occt_available() { return true; }
 
 void write_step(const std::filesystem::path& path, const std::vector<Prism>& parts) {
+  quiet();
   STEPControl_Writer w;
   Interface_Static::SetCVal("write.step.schema", "AP214IS");
   Interface_Static::SetCVal("write.step.unit", "MM");
@@ -131,6 +191,7 @@ void write_stl(const std::filesystem::path& path, const std::vector<Prism>& part
 }
 
 StepReadBack read_step(const std::filesystem::path& path) {
+  quiet();
   StepReadBack r;
   STEPControl_Reader rd;
   if (rd.ReadFile(path.string().c_str()) != IFSelect_RetDone)
@@ -141,9 +202,12 @@ StepReadBack read_step(const std::filesystem::path& path) {
   b.MakeCompound(c);
   for (int k = 1; k <= rd.NbShapes(); ++k) b.Add(c, rd.Shape(k));
   r.valid = BRepCheck_Analyzer(c).IsValid();
+  // Volumes from a fine triangulation of the solids (deflection 1 µm): BRepGProp's Gauss integration
+  // over B-spline side faces is off by tenths of a percent, the triangulated volume is not.
+  BRepMesh_IncrementalMesh mesh(c, 1e-3, false, 0.2, false);
   for (TopExp_Explorer e(c, TopAbs_SOLID); e.More(); e.Next()) {
     GProp_GProps g;
-    BRepGProp::VolumeProperties(e.Current(), g);
+    BRepGProp::VolumeProperties(e.Current(), g, Standard_True, Standard_False, Standard_True);
     r.solid_volumes.push_back(g.Mass() * 1e-9);  // mm³ -> m³
     r.volume += g.Mass() * 1e-9;
     ++r.solids;

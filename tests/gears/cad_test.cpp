@@ -53,15 +53,17 @@ TEST(GearSolids, StepReadsBackValidWithFaceWidthTimesArea) {
   const io::StepReadBack rb = io::read_step(step);
   EXPECT_EQ(rb.solids, 1);
   EXPECT_TRUE(rb.valid);
-  // The bound is 0.1 %; the solid is the polygon itself, so only the STEP's rounding remains.
+  // The bound is 0.1 %. The solid's edges are cubic B-splines within 0.5 µm of the outline's
+  // points, and the volume is OCCT's from a 1 µm triangulation: 0.5 µm × a perimeter of 0.5 m over an
+  // area of 1.8e-3 m² is 1.4e-4, so 2e-4 is what the method owes.
   EXPECT_NEAR(rb.volume, p.thickness * area, 1e-3 * p.thickness * area);
-  EXPECT_NEAR(rb.volume, p.thickness * area, 1e-6 * p.thickness * area);
+  EXPECT_NEAR(rb.volume, p.thickness * area, 2e-4 * p.thickness * area);
   io::write_stl(stl, {p});
   const io::StlCheck sc = io::check_stl(stl);
   EXPECT_TRUE(sc.watertight) << sc.open_edges << " open, " << sc.bad_edges << " bad edges";
-  EXPECT_GT(sc.triangles, 4 * t.outline.size());
-  // Float32 millimetre coordinates: 1e-5 relative.
-  EXPECT_NEAR(sc.volume, p.thickness * area, 1e-4 * p.thickness * area);
+  EXPECT_GT(sc.triangles, 2 * t.outline.size());
+  // The triangulation (deflection 0.01 mm) of the B-spline sides: 1e-3 relative.
+  EXPECT_NEAR(sc.volume, p.thickness * area, 1e-3 * p.thickness * area);
 }
 
 TEST(GearSolids, StlCheckerFindsAHole) {

@@ -34,12 +34,12 @@ TEST(Seed002Teeth, EveryGearGetsTeethAndEveryCheckIsReported) {
   const auto& j = r.json;
   ASSERT_EQ(j["gears"].size(), 4u);
   for (const auto& g : j["gears"]) EXPECT_GT(g["teeth"].get<int>(), 10) << g.dump();
-  // Four checks per gear and two per mesh.
+  // Five checks per gear and two per mesh.
   std::set<std::string> ids;
   for (const auto& c : j["checks"]) ids.insert(c["id"].get<std::string>());
-  EXPECT_EQ(ids.size(), 4u * 4u + 2u * 2u);
+  EXPECT_EQ(ids.size(), 4u * 5u + 2u * 2u);
   for (const char* g : {"sun1", "gear2", "gear3", "planet4"})
-    for (const char* c : {"undercut", "pointed", "concave", "rim"})
+    for (const char* c : {"outline", "undercut", "pointed", "concave", "rim"})
       EXPECT_TRUE(ids.count(fmt::format("teeth.{}.{}", g, c))) << g << c;
   EXPECT_TRUE(ids.count("teeth.sun1/gear2.interference"));
   EXPECT_TRUE(ids.count("teeth.gear3/planet4.contact_ratio"));
