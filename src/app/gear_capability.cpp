@@ -68,14 +68,6 @@ VerbResult run_gear(const Invocation& inv, Mode mode) {
   return r;
 }
 
-FlagSpec key_flag(std::string name, std::string help) {
-  FlagSpec f;
-  f.name = name;
-  f.help = std::move(help);
-  f.key = "teeth." + name;
-  return f;
-}
-
 }  // namespace
 
 Capability make_gear_capability() {
@@ -83,25 +75,29 @@ Capability make_gear_capability() {
   c.name = "gear";
   c.help = "Teeth on noncircular gears by simulated generation (rack or shaper cutter), tooth checks, DXF/STEP/STL";
   c.report_title = "Noncircular gear teeth (Litvin et al. 2009)";
-  const std::vector<FlagSpec> flags = {
-      key_flag("cutter", "rack (hob, default) | shaper"),
-      key_flag("shaper_teeth", "teeth of the shaper cutter (≥ 12)"),
-      key_flag("profile_shift", "profile shift coefficient x of the driver gears (the driven get −x)"),
-      key_flag("backlash_mm", "circumferential backlash allowance per mesh"),
-      key_flag("closure", "module (adjust the module to close the tooth count, default) | scale (scale the curves)"),
-      key_flag("face_width_mm", "gear face width (CAD)"),
-      key_flag("bore_diameter_mm", "bore of every gear (0: none)")};
-  c.verbs.push_back(Verb{"teeth",
-                         "Generate the tooth profiles of the design's four gears, check them, write CSV/DXF and the "
-                         "meshing animations",
-                         flags, [](const Invocation& i) { return run_gear(i, Mode::kTeeth); }});
-  c.verbs.push_back(Verb{"check",
-                         "Tooth checks only: undercut, pointed teeth, interference, contact ratio, concave parts, rim "
-                         "(exit 3 when one fails)",
-                         flags, [](const Invocation& i) { return run_gear(i, Mode::kCheck); }});
-  c.verbs.push_back(
-      Verb{"cad", "Everything of `teeth`, plus train.step (AP214) and train.stl: the four gears, carrier and arm",
-           flags, [](const Invocation& i) { return run_gear(i, Mode::kCad); }});
+  const std::vector<Flag> flags = {
+      key_flag("teeth.cutter", "rack (hob, default) | shaper"),
+      key_flag("teeth.shaper_teeth", "teeth of the shaper cutter (≥ 12)"),
+      key_flag("teeth.profile_shift", "profile shift coefficient x of the driver gears (the driven get −x)"),
+      key_flag("teeth.backlash_mm", "circumferential backlash allowance per mesh"),
+      key_flag("teeth.closure", "module (adjust the module to close the tooth count, default) | scale (scale the curves)"),
+      key_flag("teeth.face_width_mm", "gear face width (CAD)"),
+      key_flag("teeth.bore_diameter_mm", "bore of every gear (0: none)"),
+      key_flag("gears.module_mm", "nominal module")};
+  c.verbs.push_back({.name = "teeth",
+                     .help = "Generate the tooth profiles of the design's four gears, check them, write CSV/DXF and the "
+                             "meshing animations",
+                     .flags = flags,
+                     .run = [](const Invocation& i) { return run_gear(i, Mode::kTeeth); }});
+  c.verbs.push_back({.name = "check",
+                     .help = "Tooth checks only: outline, undercut, pointed teeth, concave parts, rim, interference, "
+                             "contact ratio (exit 3 when one fails)",
+                     .flags = flags,
+                     .run = [](const Invocation& i) { return run_gear(i, Mode::kCheck); }});
+  c.verbs.push_back({.name = "cad",
+                     .help = "Everything of `teeth`, plus train.step (AP214) and train.stl: the four gears, carrier and arm",
+                     .flags = flags,
+                     .run = [](const Invocation& i) { return run_gear(i, Mode::kCad); }});
   return c;
 }
 
