@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../src/app/gear_train.hpp"
-#include "../src/app/planetary_study.hpp"
+#include "tdk/planetary/study.hpp"
 #include "tdk/io/step.hpp"
 
 namespace {
@@ -20,15 +20,14 @@ struct Train {
 
 const Train& train() {
   static const Train t = [] {
-    app::Invocation inv;
-    io::Study st = io::Study::load(std::filesystem::path(TDK_SOURCE_DIR) /
-                                   "tests/gears/testdata/seed002_requirements_design.toml");
-    const auto spec = app::planetary_detail::parse_spec(st, inv);
-    st.finish();
+    io::Study st = io::Study::load(std::filesystem::path(TDK_SOURCE_DIR) / "tests/gears/testdata/seed002_requirements_design.toml");
+    const auto spec = planetary::parse_study(st);
     Train r;
-    r.design = planetary::evaluate_design(spec.poses, spec.design, spec.fourier, spec.build).design;
+    r.design = planetary::evaluate_design(spec.poses, spec.given->design, spec.given->fourier, spec.build).design;
     r.gears = planetary::build_gears(r.design);
-    r.teeth = spec.teeth;
+    r.teeth.cut.tooth.module = spec.gears.module;
+    r.teeth.cut.tooth.pressure_angle = spec.gears.pressure_angle;
+    r.teeth.backlash = spec.tolerance.backlash;
     return r;
   }();
   return t;

@@ -11,5 +11,6 @@ Capability make_tray_capability();
 Capability make_needle_capability();
 Capability make_feed_capability();
 Capability make_dem_capability();
+Capability make_thin_capability();
 Capability make_gear_capability();
 }  // namespace tdk::app

@@ -10,7 +10,7 @@
 
 #include "capabilities.hpp"
 #include "gear_train.hpp"
-#include "planetary_study.hpp"
+#include "tdk/planetary/study.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/io/output.hpp"
 
@@ -25,18 +25,24 @@ enum class Mode { kTeeth, kCheck, kCad };
 VerbResult run_gear(const Invocation& inv, Mode mode) {
   const auto t0 = std::chrono::steady_clock::now();
   io::Study st = load_study(inv);
-  planetary_detail::PlanetarySpec spec = planetary_detail::parse_spec(st, inv);
-  if (!spec.has_design)
+  // [teeth] is read first (parse_study finishes the study: every key must have been read by then);
+  // the module, pressure angle and default backlash come from the planetary study itself.
+  io::Section ts = st.root().section("teeth");
+  const bool backlash_given = ts.has("backlash_mm");
+  TeethSpec teeth = parse_teeth(ts, 0.0015, units::to_rad(20.0), 0.1e-3);
+  if (!st.root().has("design"))
     st.root().problem("design", "tdk gear needs a planetary design: a [design] section",
                       "run `tdk planetary synth STUDY.toml` and give the design.toml it writes");
-  const TeethSpec teeth = spec.teeth;
-  st.finish();
-  const planetary::BuildableResult b = planetary::evaluate_design(spec.poses, spec.design, spec.fourier, spec.build);
-  const planetary::TrainGears g = planetary::build_gears(b.design, spec.legacy_ks1 ? 1.0 : 0.0);
+  const planetary::StudySpec spec = planetary::parse_study(st);
+  teeth.cut.tooth.module = spec.gears.module;
+  teeth.cut.tooth.pressure_angle = spec.gears.pressure_angle;
+  if (!backlash_given) teeth.backlash = spec.tolerance.backlash;
+  const planetary::BuildableResult b =
+      planetary::evaluate_design(spec.poses, spec.given->design, spec.given->fourier, spec.build);
+  const planetary::TrainGears g = planetary::build_gears(b.design, spec.gears.split == planetary::Split::kLegacyKs1 ? 1.0 : 0.0);
   if (std::abs(g.stage1.driven.turn - 2 * units::kPi) > 1e-6 || std::abs(g.stage2.driven.turn - 2 * units::kPi) > 1e-6)
-    throw RuntimeError(
-        "the design's gears do not close (gear 2 or the planet does not turn once per carrier turn): no teeth "
-        "can be cut on them");
+    throw RuntimeError("the design's gears do not close (gear 2 or the planet does not turn once per carrier turn): no teeth "
+                       "can be cut on them");
   const TrainTeeth tt = train_teeth(g, teeth);
   VerbResult r;
   r.json = tt.json;

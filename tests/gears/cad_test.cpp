@@ -61,7 +61,7 @@ TEST(GearSolids, StepReadsBackValidWithFaceWidthTimesArea) {
   io::write_stl(stl, {p});
   const io::StlCheck sc = io::check_stl(stl);
   EXPECT_TRUE(sc.watertight) << sc.open_edges << " open, " << sc.bad_edges << " bad edges";
-  EXPECT_GT(sc.triangles, 2 * t.outline.size());
+  EXPECT_GT(sc.triangles, t.outline.size() / 2);  // one run of the outline is one B-spline side, meshed finely
   // The triangulation (deflection 0.01 mm) of the B-spline sides: 1e-3 relative.
   EXPECT_NEAR(sc.volume, p.thickness * area, 1e-3 * p.thickness * area);
 }

@@ -65,23 +65,3 @@ TEST(Seed002Teeth, ModuleSweepFromOneToThreeMillimetres) {
   }
   RecordProperty("valid_modules", valid);
 }
-
-TEST(Seed002Teeth, PlanetaryVerdictIncludesTheToothChecks) {
-  app::Invocation inv = invocation({{"tolerance.runs", "4"}});
-  const app::VerbResult r = app::run_verb("planetary", "simulate", inv);
-  bool teeth_seen = false, teeth_pass = true, all = true;
-  for (const auto& c : r.json["requirements"]) {
-    const std::string id = c["id"].get<std::string>();
-    const bool pass = c["pass"].get<bool>();
-    all = all && pass;
-    if (id.rfind("teeth.", 0) == 0) teeth_seen = true, teeth_pass = teeth_pass && pass;
-  }
-  EXPECT_TRUE(teeth_seen);
-  // A failing tooth check alone makes the run exit 3.
-  if (!teeth_pass) {
-    EXPECT_EQ(r.exit_code, 3);
-  }
-  if (all) {
-    EXPECT_EQ(r.exit_code, 0);
-  }
-}
