@@ -56,6 +56,10 @@ tdk_module(kinematics core)
 tdk_module(optim core)
 tdk_module(gears core)
 tdk_module(io core)
+if(TDK_WITH_OCCT)  # io/step.cpp builds its solids with Open CASCADE
+  target_include_directories(tdk_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+  target_compile_definitions(tdk_io PRIVATE TDK_HAVE_OCCT=1)
+endif()
 tdk_module(plot core)
 tdk_module(report core)
 tdk_module(doe core io optim plot)
@@ -106,6 +110,9 @@ add_library(tdk::tdk ALIAS tdk)
 target_include_directories(tdk PUBLIC ${PROJECT_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(tdk PUBLIC ${TDK_THIRD_PARTY} PRIVATE tdk::options)
 target_compile_definitions(tdk PUBLIC TDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TDK_WITH_OCCT)  # io/step.cpp: solids, STEP AP214 and STL through Open CASCADE
+  target_link_libraries(tdk PRIVATE TKSTEP TKSTEPBase TKXSBase TKSTL TKMesh TKPrim TKGeomAlgo TKTopAlgo TKShHealing TKBRep TKGeomBase TKG3d TKG2d TKMath TKernel)
+endif()
 # The DEM force kernel: no errno from sqrt and no FP traps assumed (so its batched loop, whose
 # branches are selects, vectorises; every operation stays IEEE-exact, results unchanged)
 # and no FMA contraction (portable and -march=native builds give the same bits).

@@ -15,4 +15,5 @@ Capability make_thin_capability();
 Capability make_sweep_capability();
 /// `calibrate`, the staged parameter calibration (offered by `dem` and `sweep`).
 Verb calibrate_verb();
+Capability make_gear_capability();
 }  // namespace tdk::app
