@@ -33,6 +33,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
 
 # Git revision for run.json provenance (configure time; "unknown" outside a checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

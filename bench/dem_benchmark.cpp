@@ -1,5 +1,5 @@
-// Google Benchmark of the DEM engine on the peer case (../shared/bench/README.md, 20,000 settled
-// spheres): the force pass alone (pair kernel + walls + overflow reduction), a whole velocity
+// Google Benchmark of the DEM engine on the peer case (examples/dem_peer_bed.toml, 20,000 settled
+// spheres, the peer's definitions): the force pass alone (pair kernel + walls + overflow reduction), a whole velocity
 // Verlet step, and a neighbour-list rebuild. items_per_second = particle-steps per second.
 //   cmake --preset bench && cmake --build --preset bench -j2 && ./build/bench/bench/dem_benchmark
 #include <benchmark/benchmark.h>
@@ -12,7 +12,7 @@ namespace {
 using namespace tdk::dem;
 
 const BenchCase& peer() {
-  static const BenchCase c = peer_bench_case(read_particle_csv(default_bed_path()));
+  static const BenchCase c = load_bench_case(default_bench_study());
   return c;
 }
 

@@ -9,7 +9,7 @@ target_include_directories(tdk
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tdk
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus Boost::boost
-         NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads
+         NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads TBB::tbb
   PRIVATE tdk::options)
 target_compile_definitions(tdk PUBLIC TDK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The DEM force kernel: no errno from sqrt and no FP traps assumed (so its batched loop, whose

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -478,9 +479,15 @@ VerbResult run_dem(const Invocation& inv) {
 
 VerbResult bench_dem(const Invocation& inv) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::Study st = load_study(inv);
+  // The case: a study file (default examples/dem_peer_bed.toml, the case bench/peer.py compares with
+  // LIGGGHTS-PUBLIC), optionally with another bed of spheres (--bed) and tiled (--tile).
+  const std::filesystem::path study = inv.study ? *inv.study : dem::default_bench_study();
+  io::Study st = io::Study::load(study, inv.overrides);
+  dem::DemSpec spec = dem::parse_dem_spec(st.root(), st.base_dir(), inv.run.seed);
+  dem::validate_dem_spec(spec, st.root());
   st.finish();
-  const std::filesystem::path bed = inv.option("bed") ? std::filesystem::path(*inv.option("bed")) : dem::default_bed_path();
+  const std::optional<std::filesystem::path> bed =
+      inv.option("bed") ? std::optional<std::filesystem::path>(*inv.option("bed")) : std::nullopt;
   long steps = 20000;
   if (auto o = inv.option("steps")) {
     try {
@@ -501,7 +508,8 @@ VerbResult bench_dem(const Invocation& inv) {
       throw InputError(Problem{"", 0, 0, "tile", fmt::format("'{}' is not a tile count from 1 to 64", *o), "--tile 7"});
   }
   const int threads = std::max(1, inv.run.threads);
-  dem::BenchCase bc = dem::peer_bench_case(dem::read_particle_csv(bed), static_cast<int>(tiles));
+  dem::BenchCase bc{std::move(spec.model), bed ? dem::read_particle_csv(*bed) : std::move(spec.particles)};
+  bc = dem::tile_bench_case(std::move(bc), static_cast<int>(tiles));
   State s = dem::make_state(bc.model, bc.particles, threads);
   const dem::Measures m0 = dem::measure(bc.model, s);
 
@@ -532,7 +540,9 @@ VerbResult bench_dem(const Invocation& inv) {
             {"bytes_per_particle", dem::bytes_per_particle(s)},
             {"neighbor_list_builds", s.nl.builds},
             {"load_average_1min", load0},
-            {"bed", bed.string()},
+            {"study", study.string()},
+            {"bed", bed ? bed->string() : std::string("(the study's)")},
+            {"conventions", bc.model.pairs.empty() || bc.model.pairs[0].conventions == dem::Conventions::kTdk ? "tdk" : "liggghts"},
             {"state_hash", fmt::format("{:016x}", dem::state_hash(s))}};
   r.text = fmt::format("dem bench: {} particles, {} steps, {} thread(s): {:.3g} particle-steps/s ({:.1f} ns per particle-step; "
                        "{:.3g} per CPU-second)\n  contacts per particle {:.2f}, {:.0f} B per particle, load average {:.1f}\n",
@@ -555,11 +565,11 @@ Capability make_dem_capability() {
                          {FlagSpec{"restart", "Continue from a checkpoint file written by an earlier run", "", false, false, "FILE"},
                           FlagSpec{"duration_s", "Simulated time (s)", "dem.duration_s"}},
                          run_dem});
-  c.verbs.push_back(Verb{"bench", "Time the peer benchmark (20,000 settled spheres) and print particle-steps/s",
+  c.verbs.push_back(Verb{"bench", "Time a DEM study's stepping loop (default examples/dem_peer_bed.toml, the peer bed) and print particle-steps/s",
                          {FlagSpec{"steps", "Time steps to time (default 20000)", "", false, false, "N"},
-                          FlagSpec{"bed", "Bed CSV (default ../shared/bench/settled_bed_20k.csv)", "", false, false, "FILE"},
+                          FlagSpec{"bed", "Another bed of spheres: CSV with x_m, y_m, z_m, radius_m (default: the study's particles)", "", false, false, "FILE"},
                           FlagSpec{"tile", "Lay N x N copies of the bed side by side (N = 7: 980,000 spheres)", "", false, false, "N"}},
-                         bench_dem, false});
+                         bench_dem});
   // --quick: the first 0.1 s of the 0.6 s settling run.
   c.demo = {DemoStudy{"run", "dem_settle.toml", "dem_settle", {{"dem.duration_s", "0.1"}}},
             DemoStudy{"run", "dem_root_pull.toml", "dem_root_pull"}};

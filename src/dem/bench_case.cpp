@@ -1,10 +1,12 @@
-// The peer benchmark case (../shared/bench/README.md) and the particle CSV reader it uses.
+// The peer benchmark case (read from examples/dem_peer_bed.toml), its tiling, and the particle CSV reader.
 #include "tdk/dem/bench_case.hpp"
 
 #include <cstdlib>
 
 #include "tdk/core/error.hpp"
+#include "tdk/dem/spec.hpp"
 #include "tdk/io/csv.hpp"
+#include "tdk/io/study.hpp"
 
 namespace tdk::dem {
 
@@ -23,50 +25,45 @@ std::vector<ParticleInit> read_particle_csv(const std::filesystem::path& file, i
   return out;
 }
 
-BenchCase peer_bench_case(std::vector<ParticleInit> particles, int tiles) {
+BenchCase load_bench_case(const std::filesystem::path& study, std::uint64_t seed) {
+  io::Study st = io::Study::load(study);
+  DemSpec spec = parse_dem_spec(st.root(), st.base_dir(), seed);
+  validate_dem_spec(spec, st.root());
+  st.finish();
+  return BenchCase{std::move(spec.model), std::move(spec.particles)};
+}
+
+BenchCase tile_bench_case(BenchCase c, int tiles) {
   TDK_ASSERT(tiles >= 1);
-  BenchCase c;
+  if (tiles == 1) return c;
   Model& m = c.model;
-  m.materials = {Material{"bed", 1500.0, 5e6, 0.3}};
-  PairParams p;
-  p.normal = NormalModel::kHertz;
-  p.rolling = RollingModel::kCdt;
-  p.restitution = 0.3;
-  p.friction = 0.5;
-  p.rolling_friction = 0.1;
-  p.e_star = effective_modulus(m.materials[0], m.materials[0]);
-  p.g_star = effective_shear_modulus(m.materials[0], m.materials[0]);
-  m.pairs = {p};
-  m.gravity = {0.0, 0.0, -9.81};
-  m.dt = 1e-6;
-  m.skin = 3e-4;
-  m.domain_lo = {-0.02, -0.02, 0.0};
-  m.domain_hi = {0.02, 0.02, 0.06};
-  // Tiles: copies of the bed side by side in x and y, the box widened to hold them (a copy's
-  // spheres against a side wall meet the next copy's with about twice their small wall overlap).
-  const double side = m.domain_hi.x - m.domain_lo.x;
-  if (tiles > 1) {
-    std::vector<ParticleInit> all;
-    all.reserve(particles.size() * static_cast<std::size_t>(tiles) * static_cast<std::size_t>(tiles));
-    for (int ty = 0; ty < tiles; ++ty)
-      for (int tx = 0; tx < tiles; ++tx)
-        for (ParticleInit p : particles) {
-          p.x.x += side * tx;
-          p.x.y += side * ty;
-          all.push_back(p);
-        }
-    particles = std::move(all);
-    m.domain_hi.x += side * (tiles - 1);
-    m.domain_hi.y += side * (tiles - 1);
+  // Copies of the bed side by side in x and y, the box widened to hold them (a copy's spheres
+  // against a side wall meet the next copy's with about twice their small wall overlap).
+  const double side_x = m.domain_hi.x - m.domain_lo.x, side_y = m.domain_hi.y - m.domain_lo.y;
+  std::vector<ParticleInit> all;
+  all.reserve(c.particles.size() * static_cast<std::size_t>(tiles) * static_cast<std::size_t>(tiles));
+  for (int ty = 0; ty < tiles; ++ty)
+    for (int tx = 0; tx < tiles; ++tx)
+      for (ParticleInit p : c.particles) {
+        p.x.x += side_x * tx;
+        p.x.y += side_y * ty;
+        all.push_back(p);
+      }
+  c.particles = std::move(all);
+  const Vec3 grow{side_x * (tiles - 1), side_y * (tiles - 1), 0.0};
+  for (PlaneWall& w : m.walls) {  // the walls facing -x or -y stand on the far faces: they move out
+    if (w.normal.x < 0.0) w.point.x += grow.x;
+    if (w.normal.y < 0.0) w.point.y += grow.y;
   }
-  // Six walls of the box, normals pointing in.
-  const Vec3 lo = m.domain_lo, hi = m.domain_hi;
-  m.walls = {{"x_min", lo, {1, 0, 0}, 0, {}}, {"x_max", hi, {-1, 0, 0}, 0, {}},
-             {"y_min", lo, {0, 1, 0}, 0, {}}, {"y_max", hi, {0, -1, 0}, 0, {}},
-             {"floor", lo, {0, 0, 1}, 0, {}}, {"lid", hi, {0, 0, -1}, 0, {}}};
+  m.domain_hi.x += grow.x;
+  m.domain_hi.y += grow.y;
   finalize_model(m);
-  c.particles = std::move(particles);
   return c;
+}
+
+std::filesystem::path default_bench_study() {
+  if (const char* e = std::getenv("TDK_EXAMPLES_DIR"); e && *e) return std::filesystem::path(e) / "dem_peer_bed.toml";
+  return std::filesystem::path(TDK_SOURCE_DIR) / "examples" / "dem_peer_bed.toml";
 }
 
 std::filesystem::path default_bed_path() {

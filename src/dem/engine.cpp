@@ -4,11 +4,16 @@
 #include <cstring>
 
 #include "tdk/core/error.hpp"
+#include "tdk/core/parallel.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/forces.hpp"
 #include "tdk/io/study.hpp"
 
 namespace tdk::dem {
+namespace {
+/// Particles per chunk of the kick loops (a unit of work one thread takes at a time).
+constexpr std::size_t kParticleChunk = 2048;
+}  // namespace
 
 State make_state(const Model& model, const std::vector<ParticleInit>& particles, int threads,
                  const std::vector<BondInit>& bonds) {
@@ -53,6 +58,9 @@ bool advance(const Model& model, State& s, long steps, int threads) {
   const Vec3 g = model.gravity;
   const std::size_t nw = model.walls.size();
   const int nt = std::max(1, threads);
+  const std::size_t chunks = std::max<std::size_t>(1, (n + kParticleChunk - 1) / kParticleChunk);
+  std::vector<double> chunk_max(chunks, 0.0);
+  std::vector<char> chunk_bad(chunks, 0);
   for (long it = 0; it < steps; ++it) {
     Vec3* X = s.x.data();
     Vec3* V = s.v.data();
@@ -64,14 +72,19 @@ bool advance(const Model& model, State& s, long steps, int threads) {
     const Vec3* XB = s.nl.x_build.data();
 
     // --- Kick (half step) and drift; largest displacement since the last build ---
-    double dmax2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : dmax2) if (nt > 1)
-    for (std::size_t p = 0; p < n; ++p) {
-      V[p] += half * (IM[p] * F[p] + g);
-      W[p] += (half * II[p]) * TQ[p];
-      X[p] += dt * V[p];
-      dmax2 = std::max(dmax2, norm2(X[p] - XB[p]));
-    }
+    // In chunks of particles that any thread may take (core::parallel_chunks); the maximum is exact
+    // in any order.
+    core::parallel_chunks(chunks, nt, [&](std::size_t c) {
+      double d2 = 0.0;
+      for (std::size_t p = c * kParticleChunk, pe = std::min(n, p + kParticleChunk); p < pe; ++p) {
+        V[p] += half * (IM[p] * F[p] + g);
+        W[p] += (half * II[p]) * TQ[p];
+        X[p] += dt * V[p];
+        d2 = std::max(d2, norm2(X[p] - XB[p]));
+      }
+      chunk_max[c] = d2;
+    });
+    const double dmax2 = *std::max_element(chunk_max.begin(), chunk_max.end());
     ++s.step;
     const double t = static_cast<double>(s.step) * dt;
     hold_particles(model, s);  // dem-bonds: held particles back on their path
@@ -91,15 +104,17 @@ bool advance(const Model& model, State& s, long steps, int threads) {
     IM = s.inv_m.data();
     II = s.inv_i.data();
     X = s.x.data();
-    bool bad = false;
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(|| : bad) if (nt > 1)
-    for (std::size_t p = 0; p < n; ++p) {
-      V[p] += half * (IM[p] * F[p] + g);
-      W[p] += (half * II[p]) * TQ[p];
-      bad = bad || !std::isfinite(X[p].x + X[p].y + X[p].z + V[p].x + V[p].y + V[p].z + W[p].x + W[p].y + W[p].z);
-    }
+    core::parallel_chunks(chunks, nt, [&](std::size_t c) {
+      bool b = false;
+      for (std::size_t p = c * kParticleChunk, pe = std::min(n, p + kParticleChunk); p < pe; ++p) {
+        V[p] += half * (IM[p] * F[p] + g);
+        W[p] += (half * II[p]) * TQ[p];
+        b = b || !std::isfinite(X[p].x + X[p].y + X[p].z + V[p].x + V[p].y + V[p].z + W[p].x + W[p].y + W[p].z);
+      }
+      chunk_bad[c] = b ? 1 : 0;
+    });
     hold_particles(model, s);  // dem-bonds
-    if (bad) return false;
+    if (std::find(chunk_bad.begin(), chunk_bad.end(), 1) != chunk_bad.end()) return false;
   }
   return true;
 }

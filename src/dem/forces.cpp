@@ -6,6 +6,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "tdk/core/parallel.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/forces.hpp"
 #include "tdk/dem/models/policies.hpp"
@@ -40,7 +41,9 @@ struct Mixed {
   static ContactOut eval(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
     switch (combo_of(p)) {
       case ModelCombo::kHertzNone: return contact_forces<HertzNormal, NoRolling>(p, c, dt, shear, aux);
-      case ModelCombo::kHertzCdt: return contact_forces<HertzNormal, CdtRolling>(p, c, dt, shear, aux);
+      case ModelCombo::kHertzCdt:
+      case ModelCombo::kHertzCdtPeer: return contact_forces<HertzNormal, CdtRolling>(p, c, dt, shear, aux);
+      case ModelCombo::kHertzNonePeer: return contact_forces<HertzNormal, NoRolling>(p, c, dt, shear, aux);
       case ModelCombo::kMixed: break;
     }
     return models_contact(p, c, dt, shear, aux);  // dem-models: linear, JKR, EEPA, EPSD
@@ -195,7 +198,7 @@ struct HmLanes {
   double wall[kLanes], wdelta[kLanes];
 };
 
-template <bool kCdt>
+template <bool kCdt, bool kPeer>
 [[gnu::always_inline]] inline void hm_lanes_compute(HmLanes& L, std::uint32_t nb, double dt) {
   for (std::uint32_t l = 0; l < nb; ++l) {
     // Geometry (as block_forces/ContactIn): n = d / |d|, R*, m* with one division.
@@ -211,9 +214,12 @@ template <bool kCdt>
     const double r_eff = wl ? ri : ri * rj * msum * inv;
     const double m_eff = wl ? mi : mi * mj * rsum * inv;
     const double nx = wl ? dx : id * dx, ny = wl ? dy : id * dy, nz = wl ? dz : id * dz;
-    // Contact-point velocity: v_rel - (r_i w_i + r_j w_j) x n, split into normal and tangential.
-    const double ax = ri * L.wix[l] + rj * L.wjx[l], ay = ri * L.wiy[l] + rj * L.wjy[l],
-                 az = ri * L.wiz[l] + rj * L.wjz[l];
+    // Lever arms (contact_forces): r, or r - delta/2 with the peer's conventions (a wall has none).
+    const double arm_i = kPeer ? ri - 0.5 * delta : ri;
+    const double arm_j = kPeer ? (rj > 0.0 ? rj - 0.5 * delta : 0.0) : rj;
+    // Contact-point velocity: v_rel - (arm_i w_i + arm_j w_j) x n, split into normal and tangential.
+    const double ax = arm_i * L.wix[l] + arm_j * L.wjx[l], ay = arm_i * L.wiy[l] + arm_j * L.wjy[l],
+                 az = arm_i * L.wiz[l] + arm_j * L.wjz[l];
     const double vcx = L.vx[l] - (ay * nz - az * ny), vcy = L.vy[l] - (az * nx - ax * nz),
                  vcz = L.vz[l] - (ax * ny - ay * nx);
     const double vn = vcx * nx + vcy * ny + vcz * nz;
@@ -227,41 +233,65 @@ template <bool kCdt>
     const double kt = L.stc[l] * a;
     const double ct = gn * L.stsn[l];
     const double mu_load = std::fabs(fn);
-    // Tangential history turned into the tangent plane (kept when it is zero), plus v_t dt.
-    double sx = L.sx[l], sy = L.sy[l], sz = L.sz[l];
-    const double s2 = sx * sx + sy * sy + sz * sz;
-    const double sdn = sx * nx + sy * ny + sz * nz;
-    const double spx = sx - sdn * nx, spy = sy - sdn * ny, spz = sz - sdn * nz;
-    const double sp2 = spx * spx + spy * spy + spz * spz;
-    const double rs = std::sqrt(s2 / sp2);
-    const bool turn = s2 > 0.0, flat = sp2 > 0.0;
-    sx = turn ? (flat ? rs * spx : 0.0) : sx;
-    sy = turn ? (flat ? rs * spy : 0.0) : sy;
-    sz = turn ? (flat ? rs * spz : 0.0) : sz;
-    sx += dt * vtx;
-    sy += dt * vty;
-    sz += dt * vtz;
-    const double mkt = -kt;
-    double ftx = mkt * sx - ct * vtx, fty = mkt * sy - ct * vty, ftz = mkt * sz - ct * vtz;
-    // Coulomb limit: slide at mu |fn|, the spring alone carrying it.
+    double ftx, fty, ftz;
     const double lim = L.mu[l] * mu_load;
-    const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-    const bool slide = ft2 > lim * lim;
-    const double sc = lim / std::sqrt(ft2);
-    ftx = slide ? ftx * sc : ftx;
-    fty = slide ? fty * sc : fty;
-    ftz = slide ? ftz * sc : ftz;
-    const double ikt = -1.0 / kt;
-    const bool pos = kt > 0.0;
-    L.sx[l] = slide ? (pos ? ikt * ftx : 0.0) : sx;
-    L.sy[l] = slide ? (pos ? ikt * fty : 0.0) : sy;
-    L.sz[l] = slide ? (pos ? ikt * ftz : 0.0) : sz;
+    if constexpr (!kPeer) {
+      // Tangential history turned into the tangent plane (kept when it is zero), plus v_t dt.
+      double sx = L.sx[l], sy = L.sy[l], sz = L.sz[l];
+      const double s2 = sx * sx + sy * sy + sz * sz;
+      const double sdn = sx * nx + sy * ny + sz * nz;
+      const double spx = sx - sdn * nx, spy = sy - sdn * ny, spz = sz - sdn * nz;
+      const double sp2 = spx * spx + spy * spy + spz * spz;
+      const double rs = std::sqrt(s2 / sp2);
+      const bool turn = s2 > 0.0, flat = sp2 > 0.0;
+      sx = turn ? (flat ? rs * spx : 0.0) : sx;
+      sy = turn ? (flat ? rs * spy : 0.0) : sy;
+      sz = turn ? (flat ? rs * spz : 0.0) : sz;
+      sx += dt * vtx;
+      sy += dt * vty;
+      sz += dt * vtz;
+      const double mkt = -kt;
+      ftx = mkt * sx - ct * vtx, fty = mkt * sy - ct * vty, ftz = mkt * sz - ct * vtz;
+      // Coulomb limit: slide at mu |fn|, the spring alone carrying it.
+      const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+      const bool slide = ft2 > lim * lim;
+      const double sc = lim / std::sqrt(ft2);
+      ftx = slide ? ftx * sc : ftx;
+      fty = slide ? fty * sc : fty;
+      ftz = slide ? ftz * sc : ftz;
+      const double ikt = -1.0 / kt;
+      const bool pos = kt > 0.0;
+      L.sx[l] = slide ? (pos ? ikt * ftx : 0.0) : sx;
+      L.sy[l] = slide ? (pos ? ikt * fty : 0.0) : sy;
+      L.sz[l] = slide ? (pos ? ikt * ftz : 0.0) : sz;
+    } else {
+      // The peer's history (contact_forces): add v_t dt, project onto the tangent plane; Coulomb test
+      // on the spring alone, the dashpot only while sticking.
+      double sx = L.sx[l] + dt * vtx, sy = L.sy[l] + dt * vty, sz = L.sz[l] + dt * vtz;
+      const double sdn = sx * nx + sy * ny + sz * nz;
+      sx -= sdn * nx;
+      sy -= sdn * ny;
+      sz -= sdn * nz;
+      const double mkt = -kt;
+      const double fex = mkt * sx, fey = mkt * sy, fez = mkt * sz;
+      const double fs2 = fex * fex + fey * fey + fez * fez;
+      const bool slide = fs2 > lim * lim;
+      const double sc = lim / std::sqrt(fs2);
+      ftx = slide ? fex * sc : fex - ct * vtx;
+      fty = slide ? fey * sc : fey - ct * vty;
+      ftz = slide ? fez * sc : fez - ct * vtz;
+      const double ikt = -1.0 / kt;
+      const bool pos = kt > 0.0;
+      L.sx[l] = slide ? (pos ? ikt * ftx : 0.0) : sx;
+      L.sy[l] = slide ? (pos ? ikt * fty : 0.0) : sy;
+      L.sz[l] = slide ? (pos ? ikt * ftz : 0.0) : sz;
+    }
     // Force on i and the torques of the tangential force about both centres.
     L.fx[l] = fn * nx + ftx;
     L.fy[l] = fn * ny + fty;
     L.fz[l] = fn * nz + ftz;
     const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
-    const double mri = -ri, mrj = -rj;
+    const double mri = -arm_i, mrj = -arm_j;
     double tix = mri * cx, tiy = mri * cy, tiz = mri * cz;
     double tjx = mrj * cx, tjy = mrj * cy, tjz = mrj * cz;
     if constexpr (kCdt) {
@@ -269,7 +299,7 @@ template <bool kCdt>
       const double wrx = L.wix[l] - L.wjx[l], wry = L.wiy[l] - L.wjy[l], wrz = L.wiz[l] - L.wjz[l];
       const double wdn = wrx * nx + wry * ny + wrz * nz;
       const double wx = wrx - wdn * nx, wy = wry - wdn * ny, wz = wrz - wdn * nz;
-      const double w2 = wx * wx + wy * wy + wz * wz;
+      const double w2 = kPeer ? wrx * wrx + wry * wry + wrz * wrz : wx * wx + wy * wy + wz * wz;
       const double s = -L.mur[l] * fn_el * r_eff / std::sqrt(w2);
       const bool roll = w2 > 0.0;
       const double trx = roll ? s * wx : 0.0, try_ = roll ? s * wy : 0.0, trz = roll ? s * wz : 0.0;
@@ -304,11 +334,13 @@ template <bool kCdt>
 #else
 #define TDK_DEM_CLONES
 #endif
-TDK_DEM_CLONES void hm_lanes_cdt(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<true>(L, nb, dt); }
-TDK_DEM_CLONES void hm_lanes_plain(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<false>(L, nb, dt); }
+TDK_DEM_CLONES void hm_lanes_cdt(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<true, false>(L, nb, dt); }
+TDK_DEM_CLONES void hm_lanes_plain(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<false, false>(L, nb, dt); }
+TDK_DEM_CLONES void hm_lanes_cdt_peer(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<true, true>(L, nb, dt); }
+TDK_DEM_CLONES void hm_lanes_plain_peer(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<false, true>(L, nb, dt); }
 
 /// One block with the batched Hertz–Mindlin kernel (same slots and addition order as block_forces).
-template <bool kCdt>
+template <bool kCdt, bool kPeer>
 void block_forces_hm(const Model& model, State& s, std::size_t b, const WallNow* walls, Vec3* wacc) {
   const std::size_t n = s.size();
   const std::size_t nw = model.walls.size();
@@ -354,7 +386,9 @@ void block_forces_hm(const Model& model, State& s, std::size_t b, const WallNow*
   };
   // Runs the lanes, scatters them in list order, and finishes the rows before `complete`.
   const auto flush = [&](std::size_t complete) {
-    if constexpr (kCdt) hm_lanes_cdt(L, nb, dt);
+    if constexpr (kCdt && kPeer) hm_lanes_cdt_peer(L, nb, dt);
+    else if constexpr (kCdt) hm_lanes_cdt(L, nb, dt);
+    else if constexpr (kPeer) hm_lanes_plain_peer(L, nb, dt);
     else hm_lanes_plain(L, nb, dt);
     for (std::uint32_t l = 0; l < nb; ++l) {
       while (next_final < L.row[l]) finish_row(next_final++);
@@ -468,23 +502,21 @@ void block_forces_hm(const Model& model, State& s, std::size_t b, const WallNow*
 }
 
 /// The block kernel of a combination: batched for Hertz–Mindlin (+ CDT), else the scalar one.
-template <class Call>
+/// kPeer: every pair uses Conventions::kLiggghts (the scalar kernel reads each pair's own).
+template <class Call, bool kPeer>
 void run_block(const Model& model, State& s, std::size_t b, const WallNow* walls, Vec3* wacc) {
-  if constexpr (std::is_same_v<Call, Fixed<HertzNormal, CdtRolling>>) block_forces_hm<true>(model, s, b, walls, wacc);
-  else if constexpr (std::is_same_v<Call, Fixed<HertzNormal, NoRolling>>) block_forces_hm<false>(model, s, b, walls, wacc);
+  if constexpr (std::is_same_v<Call, Fixed<HertzNormal, CdtRolling>>) block_forces_hm<true, kPeer>(model, s, b, walls, wacc);
+  else if constexpr (std::is_same_v<Call, Fixed<HertzNormal, NoRolling>>) block_forces_hm<false, kPeer>(model, s, b, walls, wacc);
   else block_forces<Call>(model, s, b, walls, wacc);
 }
 
-template <class Call>
+template <class Call, bool kPeer = false>
 void all_blocks(const Model& model, State& s, int threads, const WallNow* walls, std::vector<Vec3>& wacc) {
   const std::size_t nblocks = (s.size() + kBlock - 1) / kBlock;
   const std::size_t stride = 2 * model.walls.size();
-  if (threads <= 1) {
-    for (std::size_t b = 0; b < nblocks; ++b) run_block<Call>(model, s, b, walls, wacc.data() + b * stride);
-    return;
-  }
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (std::size_t b = 0; b < nblocks; ++b) run_block<Call>(model, s, b, walls, wacc.data() + b * stride);
+  // A block is a unit any thread may take (core::parallel_chunks): the caller goes on alone when a
+  // helper is descheduled, instead of waiting for it at a barrier.
+  core::parallel_chunks(nblocks, threads, [&](std::size_t b) { run_block<Call, kPeer>(model, s, b, walls, wacc.data() + b * stride); });
 }
 
 }  // namespace
@@ -510,6 +542,8 @@ void compute_forces(const Model& model, State& s, int threads) {
   switch (model.combo) {
     case ModelCombo::kHertzNone: all_blocks<Fixed<HertzNormal, NoRolling>>(model, s, threads, walls.data(), wacc); break;
     case ModelCombo::kHertzCdt: all_blocks<Fixed<HertzNormal, CdtRolling>>(model, s, threads, walls.data(), wacc); break;
+    case ModelCombo::kHertzNonePeer: all_blocks<Fixed<HertzNormal, NoRolling>, true>(model, s, threads, walls.data(), wacc); break;
+    case ModelCombo::kHertzCdtPeer: all_blocks<Fixed<HertzNormal, CdtRolling>, true>(model, s, threads, walls.data(), wacc); break;
     case ModelCombo::kMixed: all_blocks<Mixed>(model, s, threads, walls.data(), wacc); break;
   }
 
@@ -518,12 +552,13 @@ void compute_forces(const Model& model, State& s, int threads) {
   Vec3* TQ = s.t.data();
   const std::uint32_t* orow = s.nl.ovf_row.data();
   const std::uint32_t* oslot = s.nl.ovf_slot.data();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (std::size_t p = 0; p < n; ++p)
-    for (std::uint32_t q = orow[p]; q < orow[p + 1]; ++q) {
-      F[p] += F[oslot[q]];
-      TQ[p] += TQ[oslot[q]];
-    }
+  core::parallel_chunks(nblocks, threads, [&](std::size_t b) {
+    for (std::size_t p = b * kBlock, pe = std::min<std::size_t>(n, p + kBlock); p < pe; ++p)
+      for (std::uint32_t q = orow[p]; q < orow[p + 1]; ++q) {
+        F[p] += F[oslot[q]];
+        TQ[p] += TQ[oslot[q]];
+      }
+  });
 
   // --- Triangle-mesh walls: fixed particle chunks, loads summed in chunk order (mesh_wall.cpp) ---
   if (!model.meshes.empty())

@@ -36,8 +36,9 @@ bool pair_uses_aux(const PairParams& p) { return models_uses_aux(p); }
 ModelCombo combo_of(const PairParams& p) {
   // Hertz with none/CDT have their own kernel instances; every other combination runs the
   // per-contact dispatch of tdk/dem/models/policies.hpp.
-  if (p.normal == NormalModel::kHertz && p.rolling == RollingModel::kCdt) return ModelCombo::kHertzCdt;
-  if (p.normal == NormalModel::kHertz && p.rolling == RollingModel::kNone) return ModelCombo::kHertzNone;
+  const bool peer = p.conventions == Conventions::kLiggghts;
+  if (p.normal == NormalModel::kHertz && p.rolling == RollingModel::kCdt) return peer ? ModelCombo::kHertzCdtPeer : ModelCombo::kHertzCdt;
+  if (p.normal == NormalModel::kHertz && p.rolling == RollingModel::kNone) return peer ? ModelCombo::kHertzNonePeer : ModelCombo::kHertzNone;
   return ModelCombo::kMixed;
 }
 

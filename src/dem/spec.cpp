@@ -42,6 +42,8 @@ void parse_pair_models(io::Section& s, PairParams& p) {
                                 : NormalModel::kHertz;
   const std::string rolling = s.choice("rolling", {"none", "cdt", "epsd"}, "none");
   p.rolling = rolling == "cdt" ? RollingModel::kCdt : rolling == "epsd" ? RollingModel::kEpsd : RollingModel::kNone;
+  // Whose definitions of lever arm, history rotation, Coulomb test and CDT size (docs/dem-models.md).
+  p.conventions = s.choice("conventions", {"tdk", "liggghts"}, "tdk") == "liggghts" ? Conventions::kLiggghts : Conventions::kTdk;
   p.restitution = s.number("restitution", std::nullopt, io::Bounds{0.0, 1.0, true, false});
   p.friction = s.number("friction", 0.5, io::Bounds::non_negative());
   p.rolling_friction = s.number("rolling_friction", rolling == "none" ? std::optional<double>(0.0) : std::nullopt,

@@ -93,6 +93,8 @@ TEST(Engine, GivesBitIdenticalResultsAtOneAndTwoThreads) {
 // call per contact) gives the same bits, with and without CDT rolling friction. The scene has
 // several force blocks, polydisperse spheres, sliding, walls and list rebuilds.
 TEST(Engine, BatchedHertzKernelMatchesThePerContactKernelBitForBit) {
+  // With tdk's conventions and with the peer's (Conventions::kLiggghts, its own kernel instance).
+  for (const bool peer : {false, true})
   for (const bool cdt : {true, false}) {
     test::Scene sc;
     sc.gravity = {0, 0, -9.81};
@@ -100,7 +102,12 @@ TEST(Engine, BatchedHertzKernelMatchesThePerContactKernelBitForBit) {
     sc.rolling_friction = cdt ? 0.1 : 0.0;
     sc.dt = 5e-6;
     Model batched = box(sc, 20e-3);
-    ASSERT_EQ(batched.combo, cdt ? ModelCombo::kHertzCdt : ModelCombo::kHertzNone);
+    if (peer) {
+      batched.pairs[0].conventions = Conventions::kLiggghts;
+      finalize_model(batched);
+    }
+    ASSERT_EQ(batched.combo, cdt ? (peer ? ModelCombo::kHertzCdtPeer : ModelCombo::kHertzCdt)
+                                 : (peer ? ModelCombo::kHertzNonePeer : ModelCombo::kHertzNone));
     Model scalar = batched;
     scalar.combo = ModelCombo::kMixed;
     State a = settle_scene(batched, 1), b = settle_scene(scalar, 1);
@@ -108,7 +115,7 @@ TEST(Engine, BatchedHertzKernelMatchesThePerContactKernelBitForBit) {
     advance(scalar, b, 100, 1);
     EXPECT_GT(a.nl.builds, 1);
     EXPECT_GT(measure(batched, a).particle_contacts, 500);  // about 870: many contacts compared
-    EXPECT_EQ(state_hash(a), state_hash(b)) << (cdt ? "Hertz + CDT" : "Hertz");
+    EXPECT_EQ(state_hash(a), state_hash(b)) << (cdt ? "Hertz + CDT" : "Hertz") << (peer ? ", peer's conventions" : "");
     // Two materials, every third sphere of the second: the pair constants come per contact.
     Model two = batched;
     two.materials.push_back(Material{"b", 2000.0, 2e7, 0.25});
@@ -130,7 +137,7 @@ TEST(Engine, BatchedHertzKernelMatchesThePerContactKernelBitForBit) {
     State c = make_state(two, ps, 1), d = make_state(two_scalar, ps, 1);
     advance(two, c, 100, 1);
     advance(two_scalar, d, 100, 1);
-    EXPECT_EQ(state_hash(c), state_hash(d)) << "two materials";
+    EXPECT_EQ(state_hash(c), state_hash(d)) << "two materials" << (peer ? ", peer's conventions" : "");
   }
 }
 

@@ -1,8 +1,10 @@
 #pragma once
-// The peer benchmark of ../shared/bench/README.md as a Model and its particles: 20,000 settled
-// spheres (radius 0.6 mm) in a closed 40 x 40 x 60 mm box, Hertz–Mindlin with history and CDT
-// rolling friction, dt = 1e-6 s, skin 0.3 mm. Shared by `tdk dem bench`, bench/dem_benchmark.cpp
-// and the tests, so all three time the same thing.
+// The peer benchmark as a Model and its particles, read from one study file, examples/dem_peer_bed.toml:
+// 20,000 settled spheres (radius 0.6 mm) in a closed 40 x 40 x 60 mm box, Hertz–Mindlin with history
+// and CDT rolling friction, dt = 1e-6 s, skin 0.3 mm. The same file is the case bench/peer.py shows
+// tdk and LIGGGHTS-PUBLIC compute alike and the one `tdk dem bench`, bench/dem_benchmark.cpp and
+// bench/peer.sh time, so the benchmark cannot drift from it.
+#include <cstdint>
 #include <filesystem>
 #include <vector>
 
@@ -20,10 +22,17 @@ struct BenchCase {
   std::vector<ParticleInit> particles;
 };
 
-/// The peer case built around `particles` (normally read_particle_csv(default_bed_path())).
-/// `tiles` > 1 lays tiles x tiles copies of the bed side by side in x and y (the box widened to
-/// tiles x 40 mm on each side): 7 tiles of the 20,000-sphere bed give 980,000 spheres.
-BenchCase peer_bench_case(std::vector<ParticleInit> particles, int tiles = 1);
+/// The case of a DEM study file (normally default_bench_study()): its model and particles.
+/// Throws InputError listing every problem of the file.
+BenchCase load_bench_case(const std::filesystem::path& study, std::uint64_t seed = 1);
+
+/// `tiles` > 1 lays tiles x tiles copies of the case's particles side by side in x and y, the box
+/// widened to tiles x its width on each side and the walls on its +x and +y faces moved out with it:
+/// 7 tiles of the 20,000-sphere bed give 980,000 spheres.
+BenchCase tile_bench_case(BenchCase c, int tiles);
+
+/// examples/dem_peer_bed.toml: $TDK_EXAMPLES_DIR, else the examples/ folder of the source tree.
+std::filesystem::path default_bench_study();
 
 /// shared/bench/settled_bed_20k.csv: $TDK_SHARED_DIR, else the first shared/ folder above the source tree.
 std::filesystem::path default_bed_path();

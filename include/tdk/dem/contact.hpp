@@ -58,6 +58,13 @@ namespace tdk::dem {
 enum class NormalModel : std::uint8_t { kHertz, kLinear, kJkr, kEepa };
 /// The rolling-resistance law of a material pair.
 enum class RollingModel : std::uint8_t { kNone, kCdt, kEpsd };
+/// Whose definitions of the finer terms a pair uses (docs/dem-models.md, "tdk and LIGGGHTS-PUBLIC,
+/// term by term"). kTdk: lever arms r, the history turned into the tangent plane at its length, the
+/// Coulomb limit on spring + dashpot, the CDT torque of full size whenever the pair rolls. kLiggghts:
+/// LIGGGHTS-PUBLIC 3.8's pair gran / wall/gran: lever arms r - delta/2, the history projected onto the
+/// tangent plane, the Coulomb test on the spring alone (the dashpot only while sticking), the CDT
+/// torque divided by the whole relative spin |w_i - w_j| before its twisting part is removed.
+enum class Conventions : std::uint8_t { kTdk, kLiggghts };
 
 /// Number of per-contact history doubles a model may keep besides the tangential displacement.
 inline constexpr int kAuxDoubles = 4;
@@ -70,6 +77,7 @@ struct ContactAux {
 struct PairParams {
   NormalModel normal = NormalModel::kHertz;
   RollingModel rolling = RollingModel::kNone;
+  Conventions conventions = Conventions::kTdk;
   // Inputs (study file).
   double restitution = 0.5;       ///< normal coefficient of restitution e in (0, 1]
   double friction = 0.5;          ///< sliding friction coefficient mu >= 0
@@ -153,6 +161,7 @@ struct RollingIn {
   double kn;          ///< tangent normal stiffness (N/m), from the normal model
   double i_roll;      ///< rolling inertia (kg m^2): 5.6 m* R*^2 between spheres (exact for equal
                       ///< spheres, Ai et al. 2011 eq. 20), 1.4 m R^2 against a wall
+  bool whole_spin = false;  ///< CDT divides by |w_rel| instead of |w_perp| (Conventions::kLiggghts)
 };
 
 struct NoRolling {
@@ -167,7 +176,7 @@ struct CdtRolling {
   static constexpr bool kUsesAux = false;
   static Vec3 torque(const PairParams& p, const RollingIn& in, double*) {
     const Vec3 w = in.w_rel - dot(in.w_rel, in.n) * in.n;
-    const double w2 = norm2(w);
+    const double w2 = in.whole_spin ? norm2(in.w_rel) : norm2(w);
     if (w2 <= 0.0) return {};
     const double s = -p.rolling_friction * in.fn_elastic * in.r_eff / std::sqrt(w2);
     return s * w;
@@ -199,45 +208,68 @@ struct ContactOut {
 /// `shear` (m) is the tangential displacement of i relative to j; `aux` the model's history.
 template <class Normal, class Rolling>
 [[gnu::always_inline]] inline ContactOut contact_forces(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
-  // Relative velocity of the contact points: v_i + w_i x (-r_i n) - v_j - w_j x (r_j n).
-  const Vec3 vc = c.v_rel - cross(c.r_i * c.w_i + c.r_j * c.w_j, c.n);
+  // Lever arms from the centres to the contact point: r (tdk), or r - delta/2, the middle of the
+  // overlap, for spheres and walls alike (LIGGGHTS surface_model_default.h). A wall has none.
+  const bool peer = p.conventions == Conventions::kLiggghts;
+  const double arm_i = peer ? c.r_i - 0.5 * c.delta : c.r_i;
+  const double arm_j = peer ? (c.r_j > 0.0 ? c.r_j - 0.5 * c.delta : 0.0) : c.r_j;
+  // Relative velocity of the contact points: v_i + w_i x (-arm_i n) - v_j - w_j x (arm_j n).
+  const Vec3 vc = c.v_rel - cross(arm_i * c.w_i + arm_j * c.w_j, c.n);
   const double vn = dot(vc, c.n);
   const Vec3 vt = vc - vn * c.n;
 
   const NormalOut no = Normal::eval(p, NormalIn{c.delta, -vn, c.r_eff, c.m_eff}, aux);
 
-  // Tangential history: keep its length, turn it into the current tangent plane, add v_t dt.
-  const double s2 = norm2(shear);
-  if (s2 > 0.0) {
-    const Vec3 sp = shear - dot(shear, c.n) * c.n;
-    const double sp2 = norm2(sp);
-    shear = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
-  }
-  shear += dt * vt;
-  Vec3 ft = -no.kt * shear - no.ct * vt;
+  Vec3 ft;
   const double lim = p.friction * no.mu_load;
-  const double ft2 = norm2(ft);
-  if (ft2 > lim * lim) {
-    // Coulomb: slide at the limit; the spring alone carries it (Cundall & Strack 1979).
-    ft *= lim / std::sqrt(ft2);
-    shear = no.kt > 0.0 ? (-1.0 / no.kt) * ft : Vec3{};
+  if (!peer) {
+    // Tangential history: keep its length, turn it into the current tangent plane, add v_t dt.
+    const double s2 = norm2(shear);
+    if (s2 > 0.0) {
+      const Vec3 sp = shear - dot(shear, c.n) * c.n;
+      const double sp2 = norm2(sp);
+      shear = sp2 > 0.0 ? std::sqrt(s2 / sp2) * sp : Vec3{};
+    }
+    shear += dt * vt;
+    ft = -no.kt * shear - no.ct * vt;
+    const double ft2 = norm2(ft);
+    if (ft2 > lim * lim) {
+      // Coulomb: slide at the limit; the spring alone carries it (Cundall & Strack 1979).
+      ft *= lim / std::sqrt(ft2);
+      shear = no.kt > 0.0 ? (-1.0 / no.kt) * ft : Vec3{};
+    }
+  } else {
+    // LIGGGHTS tangential_model_history.h: add v_t dt, then project onto the tangent plane (the
+    // history shortens as the normal turns); the Coulomb test on the spring force alone; the dashpot
+    // only while sticking, so a sticking contact may carry more than mu |Fn|.
+    shear += dt * vt;
+    shear -= dot(shear, c.n) * c.n;
+    ft = -no.kt * shear;
+    const double fs2 = norm2(ft);
+    if (fs2 > lim * lim) {
+      ft *= lim / std::sqrt(fs2);
+      shear = no.kt > 0.0 ? (-1.0 / no.kt) * ft : Vec3{};
+    } else {
+      ft -= no.ct * vt;
+    }
   }
 
   ContactOut o;
   o.f = no.fn * c.n + ft;
-  // Torques of the tangential force about each centre: arms -r_i n and +r_j n.
+  // Torques of the tangential force about each centre: arms -arm_i n and +arm_j n.
   const Vec3 nxf = cross(c.n, ft);
-  o.t_i = -c.r_i * nxf;
-  o.t_j = -c.r_j * nxf;
+  o.t_i = -arm_i * nxf;
+  o.t_j = -arm_j * nxf;
   const double i_roll = (c.r_j > 0.0 ? 5.6 : 1.4) * c.m_eff * c.r_eff * c.r_eff;
-  const Vec3 tr = Rolling::torque(p, RollingIn{c.n, c.w_i - c.w_j, no.fn_elastic, c.r_eff, dt, no.kn, i_roll}, aux);
+  const Vec3 tr =
+      Rolling::torque(p, RollingIn{c.n, c.w_i - c.w_j, no.fn_elastic, c.r_eff, dt, no.kn, i_roll, peer}, aux);
   o.t_i += tr;
   o.t_j -= tr;
   return o;
 }
 
 /// The (normal, rolling) combination of a pair, one template instance each (see dispatch above).
-enum class ModelCombo : std::uint8_t { kHertzNone, kHertzCdt, kMixed };
+enum class ModelCombo : std::uint8_t { kHertzNone, kHertzCdt, kMixed, kHertzNonePeer, kHertzCdtPeer };
 ModelCombo combo_of(const PairParams& p);
 /// Does the pair's model keep ContactAux history? (Add each new model's kUsesAux in model.cpp.)
 bool pair_uses_aux(const PairParams& p);
