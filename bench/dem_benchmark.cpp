@@ -4,6 +4,8 @@
 //   cmake --preset bench && cmake --build --preset bench -j2 && ./build/bench/bench/dem_benchmark
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+
 #include "tdk/dem/bench_case.hpp"
 #include "tdk/dem/engine.hpp"
 
@@ -12,7 +14,9 @@ namespace {
 using namespace tdk::dem;
 
 const BenchCase& peer() {
-  static const BenchCase c = load_bench_case(default_bench_study());
+  // The study: $TDK_STUDY, else examples/dem_peer_bed.toml of the source tree (the peer bed).
+  const char* study = std::getenv("TDK_STUDY");
+  static const BenchCase c = load_bench_case(study ? study : TDK_SOURCE_DIR "/examples/dem_peer_bed.toml");
   return c;
 }
 

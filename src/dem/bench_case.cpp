@@ -1,8 +1,6 @@
 // The peer benchmark case (read from examples/dem_peer_bed.toml), its tiling, and the particle CSV reader.
 #include "tdk/dem/bench_case.hpp"
 
-#include <cstdlib>
-
 #include "tdk/core/error.hpp"
 #include "tdk/dem/spec.hpp"
 #include "tdk/io/csv.hpp"
@@ -59,24 +57,6 @@ BenchCase tile_bench_case(BenchCase c, int tiles) {
   m.domain_hi.y += grow.y;
   finalize_model(m);
   return c;
-}
-
-std::filesystem::path default_bench_study() {
-  if (const char* e = std::getenv("TDK_EXAMPLES_DIR"); e && *e) return std::filesystem::path(e) / "dem_peer_bed.toml";
-  return std::filesystem::path(TDK_SOURCE_DIR) / "examples" / "dem_peer_bed.toml";
-}
-
-std::filesystem::path default_bed_path() {
-  // $TDK_SHARED_DIR, else the first shared/ above the source tree (a checkout at /work/main has it
-  // at ../shared, a worktree at /work/wt/<name> at ../../shared).
-  const std::filesystem::path rel = std::filesystem::path("bench") / "settled_bed_20k.csv";
-  if (const char* e = std::getenv("TDK_SHARED_DIR"); e && *e) return std::filesystem::path(e) / rel;
-  std::filesystem::path dir = std::filesystem::path(TDK_SOURCE_DIR);
-  for (int up = 0; up < 3; ++up) {
-    dir = dir.parent_path();
-    if (std::filesystem::exists(dir / "shared" / rel)) return dir / "shared" / rel;
-  }
-  return std::filesystem::path(TDK_SOURCE_DIR) / ".." / "shared" / rel;
 }
 
 }  // namespace tdk::dem

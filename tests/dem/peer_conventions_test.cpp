@@ -42,8 +42,15 @@ struct Expected {
 ContactIn pair_scene() {
   const double ri = 0.6e-3, rj = 0.5e-3, delta = 4e-6;
   const double mi = mass(ri), mj = mass(rj);
-  return ContactIn{unit({0.3, -0.2, 1.0}), delta, ri, rj, ri * rj / (ri + rj), mi * mj / (mi + mj),
-                   Vec3{0.004, -0.002, -0.003} - Vec3{-0.001, 0.003, 0.001}, {20.0, -35.0, 12.0}, {-8.0, 14.0, 30.0}};
+  return ContactIn{unit({0.3, -0.2, 1.0}),
+                   delta,
+                   ri,
+                   rj,
+                   ri * rj / (ri + rj),
+                   mi * mj / (mi + mj),
+                   Vec3{0.004, -0.002, -0.003} - Vec3{-0.001, 0.003, 0.001},
+                   {20.0, -35.0, 12.0},
+                   {-8.0, 14.0, 30.0}};
 }
 // A sphere (r = 0.6 mm) on a floor at an overlap of 3 um, sliding and spinning.
 ContactIn wall_scene() {
@@ -55,8 +62,8 @@ ContactIn wall_scene() {
 // leaves room for the cancellation in small components); a wrong term is orders larger (the lever
 // arm's delta/2r alone is 3e-3).
 void expect_vec(const Vec3& a, const Vec3& b, const char* what) {
-  EXPECT_LE(norm(a - b), 1e-11 * norm(b)) << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs ("
-                                           << b.x << ", " << b.y << ", " << b.z << ")";
+  EXPECT_LE(norm(a - b), 1e-11 * norm(b))
+      << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")";
 }
 
 void expect_step(const PairParams& p, const ContactIn& c, Vec3 shear, const Expected& e) {
@@ -105,8 +112,10 @@ TEST(PeerConventions, CoulombLimitCapsTheWholeForceOnlyWithTdkConventions) {
     Vec3 shear = shear0;
     const ContactOut o = contact_forces<HertzNormal, CdtRolling>(p, c, 1e-6, shear, nullptr);
     const double fn = dot(o.f, c.n), ft = norm(o.f - fn * c.n);
-    if (conv == Conventions::kTdk) EXPECT_NEAR(ft / (p.friction * fn), 1.0, 1e-12);  // capped: slides
-    else EXPECT_GT(ft / (p.friction * fn), 1.2);  // 3.07e-4 / 2.45e-4 = 1.25: sticks above the limit
+    if (conv == Conventions::kTdk)
+      EXPECT_NEAR(ft / (p.friction * fn), 1.0, 1e-12);  // capped: slides
+    else
+      EXPECT_GT(ft / (p.friction * fn), 1.2);  // 3.07e-4 / 2.45e-4 = 1.25: sticks above the limit
   }
 }
 
@@ -129,7 +138,7 @@ TEST(PeerConventions, CdtTorqueIsReducedByTheTwistOnlyWithLiggghtsConventions) {
 // The study both codes run (bench/peer.py) and `tdk dem bench` times: the peer's definitions on the
 // batched Hertz–Mindlin + CDT kernel, 20,000 spheres, six walls, 4.41 contacts per particle at rest.
 TEST(PeerConventions, PeerBedStudySelectsThePeersDefinitions) {
-  const BenchCase c = load_bench_case(default_bench_study());
+  const BenchCase c = load_bench_case(TDK_SOURCE_DIR "/examples/dem_peer_bed.toml");
   ASSERT_EQ(c.particles.size(), 20000u);
   ASSERT_EQ(c.model.pairs.size(), 1u);
   EXPECT_EQ(c.model.pairs[0].conventions, Conventions::kLiggghts);

@@ -22,19 +22,14 @@ struct BenchCase {
   std::vector<ParticleInit> particles;
 };
 
-/// The case of a DEM study file (normally default_bench_study()): its model and particles.
-/// Throws InputError listing every problem of the file.
+/// The case of a DEM study file (normally examples/dem_peer_bed.toml; the caller resolves the path:
+/// the engine reads no file it is not given): its model and particles. Throws InputError listing
+/// every problem of the file.
 BenchCase load_bench_case(const std::filesystem::path& study, std::uint64_t seed = 1);
 
 /// `tiles` > 1 lays tiles x tiles copies of the case's particles side by side in x and y, the box
 /// widened to tiles x its width on each side and the walls on its +x and +y faces moved out with it:
 /// 7 tiles of the 20,000-sphere bed give 980,000 spheres.
 BenchCase tile_bench_case(BenchCase c, int tiles);
-
-/// examples/dem_peer_bed.toml: $TDK_EXAMPLES_DIR, else the examples/ folder of the source tree.
-std::filesystem::path default_bench_study();
-
-/// shared/bench/settled_bed_20k.csv: $TDK_SHARED_DIR, else the first shared/ folder above the source tree.
-std::filesystem::path default_bed_path();
 
 }  // namespace tdk::dem
