@@ -313,19 +313,17 @@ Capability make_dem_capability() {
   c.name = "dem";
   c.help = "Discrete element simulation of spheres (Hertz–Mindlin, rolling friction, plane walls)";
   c.report_title = "Discrete element engine";
-  c.verbs.push_back(
-      Verb{"run",
-           "Run a DEM study: VTP/PVD frames, time series, checkpoints",
-           {FlagSpec{"restart", "Continue from a checkpoint file written by an earlier run", "", false, false, "FILE"},
-            FlagSpec{"duration_s", "Simulated time (s)", "dem.duration_s"}},
-           run_dem});
+  c.verbs.push_back(Verb{"run", "Run a DEM study: VTP/PVD frames, time series, checkpoints",
+                         {option_flag("restart", "Continue from a checkpoint file written by an earlier run", "FILE"),
+                          key_flag("dem.duration_s", "Simulated time (s)")},
+                         run_dem});
   c.verbs.push_back(Verb{
       "bench",
       "Time a DEM study's stepping loop (default examples/dem_peer_bed.toml, the peer bed) and print particle-steps/s",
-      {FlagSpec{"steps", "Time steps to time (default 20000)", "", false, false, "N"},
-       FlagSpec{"bed", "Another bed of spheres: CSV with x_m, y_m, z_m, radius_m (default: the study's particles)", "",
-                false, false, "FILE"},
-       FlagSpec{"tile", "Lay N x N copies of the bed side by side (N = 7: 980,000 spheres)", "", false, false, "N"}},
+      {option_flag("steps", "Time steps to time (default 20000)", "N"),
+       option_flag("bed", "Another bed of spheres: CSV with x_m, y_m, z_m, radius_m (default: the study's particles)",
+                   "FILE"),
+       option_flag("tile", "Lay N x N copies of the bed side by side (N = 7: 980,000 spheres)", "N")},
       bench_dem});
   // --quick: the first 0.1 s of the 0.6 s settling run.
   c.demo = {DemoStudy{"run", "dem_settle.toml", "dem_settle", {{"dem.duration_s", "0.1"}}},

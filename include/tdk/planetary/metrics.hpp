@@ -2,12 +2,15 @@
 // The planting metrics of seed 002, Table 4, computed from a simulated trajectory, with the
 // definitions written out in docs/planetary.md, the requirement table of §1.2.1, and a tolerance
 // Monte Carlo over backlash and centre-distance errors.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tdk/core/check.hpp"
+#include "tdk/core/run.hpp"
 #include "tdk/planetary/train.hpp"
 
 namespace tdk::planetary {
@@ -30,6 +33,9 @@ struct PlantingSpec {
   double tray_angle = 0.9599310885968813;
   std::optional<Vec2> tray_edge;
 };
+
+/// The spec's metric poses with their study keys ("picking_pose", …, "picking_start_pose"), zero-based.
+std::array<std::pair<const char*, int>, 6> metric_poses(const PlantingSpec& s);
 
 struct Metrics {
   double picking_angle = 0.0;     ///< clamp angle at q1, rad
@@ -108,7 +114,7 @@ struct ToleranceSpec {
   int runs = 200;
   double backlash = 0.0001;           ///< design circumferential backlash per mesh, m (0.1 mm)
   double center_distance_error = 0.00005;  ///< ± uniform error of each centre distance, m (0.05 mm)
-  double pressure_angle = 0.3490658503988659;  ///< of the tooth profile, rad (20°): Δj = 2 Δa tan α
+  double pressure_angle = kStandardPressureAngle;  ///< of the tooth profile, rad: Δj = 2 Δa tan α
   // The load the planet carries (arm, clamp and seedling as one rigid body), which decides the flank
   // in contact: mass, centre of mass on the line planet centre → clamp point at `arm_cg_fraction` of
   // L2, radius of gyration about that centre (≤ 0: L2/√12, a slender bar of length L2).
@@ -141,6 +147,7 @@ struct ToleranceResult {
   int runs = 0;
   FlankLoad load;            ///< of the nominal design
   double nominal_gap = 0.0;  ///< planet angle between the two flanks at the design backlash, rad
+  bool cancelled = false;    ///< run.cancel was set: the spreads are not computed
 };
 
 /// Monte Carlo over manufacturing errors with flank-switching backlash: each run draws the error of
@@ -148,7 +155,8 @@ struct ToleranceResult {
 /// planet sits δ = j12/(2 r̄2) + j34/(2 r̄4) behind its ideal angle where the drive flank is loaded and
 /// δ ahead where the coast flank is, switching where the arm's torque changes sign (flank_load);
 /// the errors also lengthen the carrier. The path is retraced and the planting metrics measured.
+/// `run.cancel` is polled every run (a cancelled study returns with `cancelled` set).
 ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base, const PlantingSpec& s,
-                                const ToleranceSpec& ts);
+                                const ToleranceSpec& ts, const RunOptions& run = {});
 
 }  // namespace tdk::planetary
