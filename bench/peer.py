@@ -188,14 +188,22 @@ def run_liggghts(lig, deck_dir, steps, nthermo, ranks):
     return rows, loop
 
 
-# ---------------------------------------------------------------- same physics
-def physics(args):
+def binaries(what):
+    """(liggghts, tdk); liggghts None (after a note) when it is not installed: the caller skips."""
     lig, tdk = find_liggghts(), find_tdk()
     if not lig:
-        print("peer physics: skipped (no liggghts binary on PATH; Debian: apt-get install liggghts)")
-        return 0
+        print(f"peer {what}: skipped (no liggghts binary on PATH; Debian: apt-get install liggghts)")
+        return None, None
     if not tdk:
-        sys.exit("peer physics: no tdk binary (build it: cmake --build --preset ci --target tdk_cli, or set $TDK)")
+        sys.exit(f"peer {what}: no tdk binary (build it: cmake --build --preset ci --target tdk_cli, or set $TDK)")
+    return lig, tdk
+
+
+# ---------------------------------------------------------------- same physics
+def physics(args):
+    lig, tdk = binaries("physics")
+    if not lig:
+        return 0
     case = Case(args.study)
     steps, half = args.steps, args.steps // 2
     with tempfile.TemporaryDirectory(prefix="tdk-peer-") as tmp:
@@ -298,12 +306,9 @@ def own_study(case, tmp):
 
 
 def speed(args):
-    lig, tdk = find_liggghts(), find_tdk()
+    lig, tdk = binaries("speed")
     if not lig:
-        print("peer speed: skipped (no liggghts binary on PATH; Debian: apt-get install liggghts)")
         return 0
-    if not tdk:
-        sys.exit("peer speed: no tdk binary (build it: cmake --build --preset ci --target tdk_cli, or set $TDK)")
     case = Case(args.study)
     n = sum(1 for _ in open(case.csv)) - 1
     report = []
@@ -387,23 +392,22 @@ def scaling(args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="cmd", required=True)
-    p = sub.add_parser("physics", help="same physics: both codes from rest, compared at every half of the run")
-    p.add_argument("--study", default=DEFAULT_STUDY)
-    p.add_argument("--steps", type=int, default=1000)
+
+    def command(name, fn, help, steps, repeats=False):
+        c = sub.add_parser(name, help=help)
+        c.add_argument("--study", default=DEFAULT_STUDY)
+        c.add_argument("--steps", type=int, default=steps)
+        if repeats:
+            c.add_argument("--repeats", type=int, default=3)
+        c.set_defaults(fn=fn)
+        return c
+
+    p = command("physics", physics, "same physics: both codes from rest, compared at every half of the run", 1000)
     p.add_argument("--write", action="store_true", help="put the table into bench/results/dem.md")
-    p.set_defaults(fn=physics)
-    s = sub.add_parser("speed", help="both codes timed in turn on the same case, 1 and 2 threads")
-    s.add_argument("--study", default=DEFAULT_STUDY)
-    s.add_argument("--steps", type=int, default=2000)
-    s.add_argument("--repeats", type=int, default=3)
+    s = command("speed", speed, "both codes timed in turn on the same case, 1 and 2 threads", 2000, True)
     s.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     s.add_argument("--own", action="store_true", help="also time tdk with its own definitions")
-    s.set_defaults(fn=speed)
-    c = sub.add_parser("scaling", help="1 thread, 2 threads and two 1-thread runs at once, both codes")
-    c.add_argument("--study", default=DEFAULT_STUDY)
-    c.add_argument("--steps", type=int, default=2000)
-    c.add_argument("--repeats", type=int, default=3)
-    c.set_defaults(fn=scaling)
+    command("scaling", scaling, "1 thread, 2 threads and two 1-thread runs at once, both codes", 2000, True)
     args = ap.parse_args()
     return args.fn(args)
 
