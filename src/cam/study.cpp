@@ -3,6 +3,7 @@
 #include "tdk/cam/study.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 
@@ -81,6 +82,16 @@ std::optional<double> parse_end(io::Section s, const std::string& end, const std
 
 }  // namespace
 
+std::string schedule_slug(const std::string& name, std::size_t k) {
+  std::string out;
+  for (char ch : name) {
+    if (std::isalnum(static_cast<unsigned char>(ch))) out += ch;
+    else if (!out.empty() && out.back() != '_') out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? fmt::format("schedule_{}", k + 1) : out;
+}
+
 CamSpec parse_spec(io::Study& st) {
   CamSpec c;
   io::Section root = st.root();
@@ -140,6 +151,12 @@ CamSpec parse_spec(io::Study& st) {
       sp.from_spacing = *from;
       sp.to_spacing = *to;
     }
+    // Each schedule writes schedule_<slug of its name>.csv: two names with one slug would overwrite.
+    for (std::size_t j = 0; j < c.schedules.size(); ++j)
+      if (schedule_slug(c.schedules[j].name, j) == schedule_slug(sp.name, c.schedules.size()))
+        s.problem("name", fmt::format("schedules {} and {} would both write schedule_{}.csv", j + 1,
+                                      c.schedules.size() + 1, schedule_slug(sp.name, c.schedules.size())),
+                  "give the schedules names that differ in their letters or digits");
     c.schedules.push_back(sp);
     c.schedule_origin.push_back(origin);
   }
@@ -171,7 +188,7 @@ CamRun run(const CamSpec& c) {
     r.acceleration_source = "peak of the cam law at the cam speed (velocity jumps at starts not included)";
   }
 
-  // Forces, eq. (2)-(4), at the steepest point of the profile.
+  // Forces, seed 001, eq. (2); seed 001, eq. (3); seed 001, eq. (4), at the steepest point of the profile.
   r.slope = std::tan(r.alpha[0].angle);
   ForceInputs fi = c.forces;
   fi.acceleration = c.inertia ? r.acceleration : 0.0;

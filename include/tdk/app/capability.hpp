@@ -136,6 +136,9 @@ struct Verb {
   VerbFn run = {};          ///< the older form; empty when `body` is set
   bool takes_study = true;  ///< a positional STUDY.toml is accepted
   VerbBody body = {};       ///< the verb skeleton's form (preferred)
+  /// The noun's verbs work on one folder (a sweep's runs, its status, its collection): the default
+  /// output folder is out/<study>/<noun>/ instead of out/<study>/<noun>-<verb>/.
+  bool shared_output = false;
 };
 
 /// A built-in study that `tdk demo` runs: verb and study file (relative to examples/).
