@@ -45,6 +45,7 @@ if(TDK_WITH_OCCT)
     set(TDK_WITH_OCCT OFF)
   endif()
 endif()
+find_package(TBB REQUIRED)
 
 # Git revision for run.json provenance (configure time; "unknown" outside a checkout).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -1,5 +1,5 @@
-// Google Benchmark of the DEM engine on the peer case (../shared/bench/README.md, 20,000 settled
-// spheres): the force pass alone (pair kernel + walls + overflow reduction), a whole velocity
+// Google Benchmark of the DEM engine on the peer case (examples/dem_peer_bed.toml, 20,000 settled
+// spheres, the peer's definitions): the force pass alone (pair kernel + walls + overflow reduction), a whole velocity
 // Verlet step, and a neighbour-list rebuild. items_per_second = particle-steps per second.
 //   cmake --preset bench && cmake --build --preset bench -j2 && ./build/bench/bench/dem_benchmark
 #include <benchmark/benchmark.h>
@@ -14,9 +14,9 @@ namespace {
 using namespace tdk::dem;
 
 const BenchCase& peer() {
-  // The bed: $TDK_BED, else ../shared/bench/settled_bed_20k.csv beside the source tree.
-  const char* bed = std::getenv("TDK_BED");
-  static const BenchCase c = peer_bench_case(read_particle_csv(bed ? bed : TDK_SOURCE_DIR "/../shared/bench/settled_bed_20k.csv"));
+  // The study: $TDK_STUDY, else examples/dem_peer_bed.toml of the source tree (the peer bed).
+  const char* study = std::getenv("TDK_STUDY");
+  static const BenchCase c = load_bench_case(study ? study : TDK_SOURCE_DIR "/examples/dem_peer_bed.toml");
   return c;
 }
 

@@ -10,7 +10,7 @@
 # Engines: core kinematics gears optim dem doe plot io report. Shared data: tray. Mechanisms: cam
 # planetary feeding thin (pot later). app: the capability registry, on top of everything.
 set(TDK_THIRD_PARTY Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt tomlplusplus::tomlplusplus Boost::boost
-    NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads)
+    NLopt::nlopt OpenMP::OpenMP_CXX Threads::Threads TBB::tbb)
 set(TDK_MODULES "")
 
 function(tdk_module name)

@@ -24,10 +24,12 @@ void finalize_pair(PairParams& p) {
 
 ModelCombo combo_of(const PairParams& p) {
   // Hertz-Mindlin with none/CDT rolling has its own kernel instances (any damping law: they read
-  // damp_coef); every other combination runs the per-contact dispatch of tdk/dem/contact_models.hpp.
+  // damp_coef; tdk's or the peer's conventions, a template flag); every other combination runs the
+  // per-contact dispatch of tdk/dem/contact_models.hpp.
   if (p.normal != NormalModel::kHertz) return ModelCombo::kMixed;
-  if (p.rolling == RollingModel::kCdt) return ModelCombo::kHertzCdt;
-  if (p.rolling == RollingModel::kNone) return ModelCombo::kHertzNone;
+  const bool peer = p.conventions == Conventions::kLiggghts;
+  if (p.rolling == RollingModel::kCdt) return peer ? ModelCombo::kHertzCdtPeer : ModelCombo::kHertzCdt;
+  if (p.rolling == RollingModel::kNone) return peer ? ModelCombo::kHertzNonePeer : ModelCombo::kHertzNone;
   return ModelCombo::kMixed;
 }
 

@@ -124,6 +124,8 @@ void parse_pair_models(io::Section& s, PairParams& p) {
   p.rolling = law_of<RollingModel>(rollings, rolling).value_or(RollingModel::kNone);
   p.damping = s.has("damping") ? law_of<DampingModel>(dampings, s.choice("damping", dampings, dampings[0])).value_or(DampingModel::kAuto)
                                : DampingModel::kAuto;
+  // Whose definitions of lever arm, history rotation, Coulomb test and CDT size (docs/dem-models.md).
+  p.conventions = s.choice("conventions", {"tdk", "liggghts"}, "tdk") == "liggghts" ? Conventions::kLiggghts : Conventions::kTdk;
   p.restitution = s.number("restitution", std::nullopt, io::Bounds{0.0, 1.0, true, false});
   p.friction = s.number("friction", 0.5, io::Bounds::non_negative());
   p.rolling_friction = s.number("rolling_friction", rolling == "none" ? std::optional<double>(0.0) : std::nullopt,

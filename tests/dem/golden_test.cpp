@@ -186,9 +186,10 @@ TEST(ContactGolden, TheTableListsEveryLawUnderItsKeyword) {
 constexpr std::uint64_t kPeerBedHash20 = 0x76bcdd3ce7b644b3;
 
 TEST(PinnedHash, PeerBedAfterTwentyStepsAtOneAndTwoThreads) {
-  const std::filesystem::path bed = test::peer_bed();
-  if (bed.empty()) GTEST_SKIP() << "shared/bench/settled_bed_20k.csv not found beside the source tree";
-  const BenchCase c = peer_bench_case(read_particle_csv(bed));
+  // The peer bed's study with tdk's own conventions (examples/dem_peer_bed.toml selects the peer's).
+  BenchCase c = load_bench_case(TDK_SOURCE_DIR "/examples/dem_peer_bed.toml");
+  for (PairParams& p : c.model.pairs) p.conventions = Conventions::kTdk;
+  finalize_model(c.model);
   for (int threads : {1, 2}) {
     State s = make_state(c.model, c.particles, threads);
     ASSERT_TRUE(advance(c.model, s, 20, threads));

@@ -49,6 +49,13 @@ enum class NormalModel : std::uint8_t { kHertz, kLinear, kJkr, kEepa };
 enum class RollingModel : std::uint8_t { kNone, kCdt, kEpsd };
 /// The damping law of a material pair (models/common.hpp); kAuto: the normal law's default.
 enum class DampingModel : std::uint8_t { kHertzMindlin, kLinear, kAuto };
+/// Whose definitions of the finer terms a pair uses (docs/dem-models.md, "tdk and LIGGGHTS-PUBLIC,
+/// term by term"). kTdk: lever arms r, the history turned into the tangent plane at its length, the
+/// Coulomb limit on spring + dashpot, the CDT torque of full size whenever the pair rolls. kLiggghts:
+/// LIGGGHTS-PUBLIC 3.8's pair gran / wall/gran: lever arms r - delta/2, the history projected onto the
+/// tangent plane, the Coulomb test on the spring alone (the dashpot only while sticking), the CDT
+/// torque divided by the whole relative spin |w_i - w_j| before its twisting part is removed.
+enum class Conventions : std::uint8_t { kTdk, kLiggghts };
 
 /// Number of per-contact history doubles a model may keep besides the tangential displacement.
 inline constexpr int kAuxDoubles = 4;
@@ -62,6 +69,7 @@ struct PairParams {
   NormalModel normal = NormalModel::kHertz;
   RollingModel rolling = RollingModel::kNone;
   DampingModel damping = DampingModel::kAuto;  ///< finalize_pair resolves kAuto to the normal law's default
+  Conventions conventions = Conventions::kTdk;
   // Inputs (study file).
   double restitution = 0.5;       ///< normal coefficient of restitution e in (0, 1]
   double friction = 0.5;          ///< sliding friction coefficient mu >= 0
@@ -149,6 +157,7 @@ struct RollingIn {
   double kn;          ///< tangent normal stiffness (N/m), from the normal model
   double i_roll;      ///< rolling inertia (kg m^2): 5.6 m* R*^2 between spheres (exact for equal
                       ///< spheres, Ai et al. 2011 eq. 20), 1.4 m R^2 against a wall
+  bool whole_spin = false;  ///< CDT divides by |w_rel| instead of |w_perp| (Conventions::kLiggghts)
 };
 
 struct NoRolling {
@@ -167,7 +176,7 @@ struct CdtRolling {
   static constexpr bool kUsesAux = false;
   static Vec3 torque(const PairParams& p, const RollingIn& in, double*) {
     const Vec3 w = in.w_rel - dot(in.w_rel, in.n) * in.n;
-    const double w2 = norm2(w);
+    const double w2 = in.whole_spin ? norm2(in.w_rel) : norm2(w);
     if (w2 <= 0.0) return {};
     const double s = -p.rolling_friction * in.fn_elastic * in.r_eff / std::sqrt(w2);
     return s * w;
@@ -199,33 +208,46 @@ struct ContactOut {
 /// `shear` (m) is the tangential displacement of i relative to j; `aux` the model's history.
 template <class Normal, class Rolling>
 [[gnu::always_inline]] inline ContactOut contact_forces(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
-  // Relative velocity of the contact points: v_i + w_i x (-r_i n) - v_j - w_j x (r_j n).
-  const Vec3 vc = c.v_rel - cross(c.r_i * c.w_i + c.r_j * c.w_j, c.n);
+  // Lever arms from the centres to the contact point: r (tdk), or r - delta/2, the middle of the
+  // overlap, for spheres and walls alike (LIGGGHTS surface_model_default.h). A wall has none.
+  const bool peer = p.conventions == Conventions::kLiggghts;
+  const double arm_i = peer ? c.r_i - 0.5 * c.delta : c.r_i;
+  const double arm_j = peer ? (c.r_j > 0.0 ? c.r_j - 0.5 * c.delta : 0.0) : c.r_j;
+  // Relative velocity of the contact points: v_i + w_i x (-arm_i n) - v_j - w_j x (arm_j n).
+  const Vec3 vc = c.v_rel - cross(arm_i * c.w_i + arm_j * c.w_j, c.n);
   const double vn = dot(vc, c.n);
   const Vec3 vt = vc - vn * c.n;
 
   const NormalOut no = Normal::eval(p, NormalIn{c.delta, -vn, c.r_eff, c.m_eff}, aux);
 
-  // Tangential role: the history turned into the current tangent plane, then the capped spring.
-  models::rotate_history(shear, c.n);
-  const Vec3 ft = models::tangential_force(shear, vt, dt, no.kt, no.ct, p.friction * no.mu_load);
+  // Tangential role: tdk's (the history turned into the current tangent plane, then the spring and
+  // dashpot capped together) or the peer's (models/tangential.hpp).
+  const double lim = p.friction * no.mu_load;
+  Vec3 ft;
+  if (!peer) {
+    models::rotate_history(shear, c.n);
+    ft = models::tangential_force(shear, vt, dt, no.kt, no.ct, lim);
+  } else {
+    ft = models::tangential_force_spring_tested(shear, c.n, vt, dt, no.kt, no.ct, lim);
+  }
 
   ContactOut o;
   o.f = no.fn * c.n + ft;
-  // Torques of the tangential force about each centre: arms -r_i n and +r_j n.
+  // Torques of the tangential force about each centre: arms -arm_i n and +arm_j n.
   const Vec3 nxf = cross(c.n, ft);
-  o.t_i = -c.r_i * nxf;
-  o.t_j = -c.r_j * nxf;
+  o.t_i = -arm_i * nxf;
+  o.t_j = -arm_j * nxf;
   const double i_roll = (c.r_j > 0.0 ? 5.6 : 1.4) * c.m_eff * c.r_eff * c.r_eff;
-  const Vec3 tr = Rolling::torque(p, RollingIn{c.n, c.w_i - c.w_j, no.fn_elastic, c.r_eff, dt, no.kn, i_roll}, aux);
+  const Vec3 tr =
+      Rolling::torque(p, RollingIn{c.n, c.w_i - c.w_j, no.fn_elastic, c.r_eff, dt, no.kn, i_roll, peer}, aux);
   o.t_i += tr;
   o.t_j -= tr;
   return o;
 }
 
-/// The kernel a pair runs in: the batched Hertz-Mindlin instances (no or CDT rolling), or the
-/// per-contact dispatch of contact_models.hpp for every other (normal, rolling) pair.
-enum class ModelCombo : std::uint8_t { kHertzNone, kHertzCdt, kMixed };
+/// The kernel a pair runs in: the batched Hertz-Mindlin instances (no or CDT rolling; with tdk's or
+/// the peer's conventions), or the per-contact dispatch of contact_models.hpp for every other pair.
+enum class ModelCombo : std::uint8_t { kHertzNone, kHertzCdt, kMixed, kHertzNonePeer, kHertzCdtPeer };
 ModelCombo combo_of(const PairParams& p);
 
 }  // namespace tdk::dem

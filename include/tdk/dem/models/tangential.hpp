@@ -40,4 +40,25 @@ inline Vec3 tangential_force(Vec3& shear, const Vec3& vt, double dt, double kt, 
   return ft;
 }
 
+/// The tangential force as LIGGGHTS-PUBLIC 3.8 computes it (tangential_model_history.h; the
+/// `conventions = "liggghts"` of a pair, docs/dem-models.md): shear += vt dt, then projected onto the
+/// tangent plane of the unit normal n (it shortens as n turns); the Coulomb test on the spring force
+/// kt |shear| alone; at the limit the spring force scaled to `limit` and shear = -F/kt; while sticking
+/// spring + dashpot, which may exceed `limit`. Arguments as tangential_force().
+inline Vec3 tangential_force_spring_tested(Vec3& shear, const Vec3& n, const Vec3& vt, double dt, double kt, double ct,
+                                           double limit, bool* sliding = nullptr) {
+  shear += dt * vt;
+  shear -= dot(shear, n) * n;
+  Vec3 ft = -kt * shear;
+  const double fs2 = norm2(ft);
+  if (fs2 > limit * limit) {
+    ft *= limit / std::sqrt(fs2);
+    shear = kt > 0.0 ? (-1.0 / kt) * ft : Vec3{};
+    if (sliding) *sliding = true;
+  } else {
+    ft -= ct * vt;
+  }
+  return ft;
+}
+
 }  // namespace tdk::dem::models
