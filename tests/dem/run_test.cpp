@@ -238,13 +238,18 @@ bool says(const io::Overrides& o, const std::string& key, const std::string& wha
 TEST(DemRunLimits, RefusesTimesThatAreNotFiniteOrGiveAnAbsurdNumberOfSteps) {
   EXPECT_TRUE(problems({}).empty()) << problems({});
   says({{"dem.duration_s", "inf"}}, "duration_s", "");
-  says({{"dem.duration_s", "1e300"}}, "duration_s", "more than 2^62");
+  // 1e300 s is refused by the study reader's magnitude check (no SI quantity beyond 1e15); 1e14 s
+  // passes it and is refused by the run's own step count.
+  says({{"dem.duration_s", "1e300"}}, "duration_s", "beyond any physical value");
+  says({{"dem.duration_s", "1e14"}}, "duration_s", "more than 2^62");
   says({{"dem.time_step_s", "1e-300"}}, "duration_s", "more than 2^62");
   says({{"dem.duration_s", "1e-6"}}, "duration_s", "no step");
-  says({{"dem.record_interval_s", "1e20"}}, "record_interval_s", "longer than the run");
+  says({{"dem.record_interval_s", "1e20"}}, "record_interval_s", "beyond any physical value");
+  says({{"dem.record_interval_s", "1e14"}}, "record_interval_s", "longer than the run");
   says({{"dem.record_interval_s", "1e-7"}}, "record_interval_s", "half the time step");
   says({{"dem.output_interval_s", "inf"}}, "output_interval_s", "");
-  says({{"dem.output_interval_s", "1e20"}}, "output_interval_s", "longer than the run");
+  says({{"dem.output_interval_s", "1e20"}}, "output_interval_s", "beyond any physical value");
+  says({{"dem.output_interval_s", "1e14"}}, "output_interval_s", "longer than the run");
   says({{"dem.checkpoint_every_steps", "1000000"}}, "checkpoint_every_steps", "longer than the run");
 }
 
@@ -256,8 +261,10 @@ TEST(DemRunLimits, RefusesParticlesThatWouldNotFitInMemoryBeforeMakingThem) {
     return t.replace(t.find(old), old.size(), box);
   };
   says({}, "max_mm", "GB", with("min_mm = [-1e6, -1e6, 0]\nmax_mm = [1e6, 1e6, 1e6]"));
-  // At 1e22 mm a 2 mm spacing is below the resolution of a double: the lattice would never advance.
-  says({}, "spacing_mm", "does not advance", with("min_mm = [0, 0, 1e22]\nmax_mm = [8, 8, 1e22]"));
+  // At 1e17 mm (1e14 m, inside the reader's magnitude bound) a 2 mm spacing is below the resolution
+  // of a double: the lattice would never advance. 1e22 mm is refused by the reader itself.
+  says({}, "spacing_mm", "does not advance", with("min_mm = [0, 0, 1e17]\nmax_mm = [8, 8, 1e17]"));
+  says({}, "min_mm", "beyond any physical value", with("min_mm = [0, 0, 1e22]\nmax_mm = [8, 8, 1e22]"));
   says({{"dem.max_memory_GB", "1e-6"}}, "max_mm", "max_memory_GB");
   // A random fill of 10^12 spheres is refused before any is drawn.
   std::string fill = kStudy;

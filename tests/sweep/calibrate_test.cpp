@@ -29,14 +29,19 @@ TEST(Calibration, RecoversParametersThatReproduceAHiddenTruth) {
   fs::create_directories(d);
   io::write_file_atomic(d / "test.toml", io::read_file(fs::path(TDK_SOURCE_DIR) / "examples" / "dem_calibrate_repose.toml"));
 
-  // The truth: one run at the hidden parameters.
-  const std::string cmd = std::string("'") + TDK_CLI_PATH + "' dem run '" + (d / "test.toml").string() +
-                          "' --set 'dem.pair[0].friction=0.43' --set 'dem.pair[0].rolling_friction=0.07' --seed 101 -q -o '" +
-                          (d / "truth").string() + "' > /dev/null 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
-  const auto truth = nlohmann::json::parse(io::read_file(d / "truth" / "summary.json"));
-  const double repose = truth["measures"]["repose_angle_deg"].get<double>();
-  const double phi = truth["measures"]["solid_fraction"].get<double>();
+  // The truth: the hidden parameters, measured as a laboratory measures, the mean of three heaps
+  // (three packings: the single-heap spread is about 0.8° and 0.01 here).
+  double repose = 0, phi = 0;
+  for (int seed : {101, 102, 103}) {
+    const fs::path o = d / ("truth" + std::to_string(seed));
+    const std::string cmd = std::string("'") + TDK_CLI_PATH + "' dem run '" + (d / "test.toml").string() +
+                            "' --set 'dem.pair[0].friction=0.43' --set 'dem.pair[0].rolling_friction=0.07' --seed " +
+                            std::to_string(seed) + " -q -o '" + o.string() + "' > /dev/null 2>&1";
+    ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
+    const auto truth = nlohmann::json::parse(io::read_file(o / "summary.json"));
+    repose += truth["measures"]["repose_angle_deg"].get<double>() / 3;
+    phi += truth["measures"]["solid_fraction"].get<double>() / 3;
+  }
 
   CalibrationPlan c;
   c.file = (d / "calibration.toml").string();
@@ -44,7 +49,7 @@ TEST(Calibration, RecoversParametersThatReproduceAHiddenTruth) {
   c.noun = "dem";
   c.verb = "run";
   c.seed = 7;
-  c.verify_runs = 2;
+  c.verify_runs = 3;
   c.ascent_steps = 3;
   // Uncertainties: about twice the spread of this small heap over packings (0.8° and 0.01 per run).
   c.targets = {Target{"repose", "/measures/repose_angle_deg", "deg", repose, 1.5},
