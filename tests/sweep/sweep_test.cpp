@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <fstream>
 #include <sstream>
@@ -147,6 +148,8 @@ TEST(SweepRun, OneWorkerTwoWorkersAndARerunGiveTheSameTable) {
 
 TEST(SweepRun, TwoMpiRanksGiveTheBitsOfOneWorker) {
   if (!mpi_available()) GTEST_SKIP() << "built without MPI";
+  // OpenMPI's own code trips the sanitizers (its shared-memory transport reads past buffers it owns).
+  if (std::getenv("TDK_SANITIZED")) GTEST_SKIP() << "MPI runs are not checked under the sanitizers";
   if (std::system("command -v mpirun > /dev/null 2>&1") != 0) GTEST_SKIP() << "no mpirun";
   const fs::path d = fresh_dir("mpi");
   const fs::path p = write_plan(d, plan_text("box_behnken"));
