@@ -1,5 +1,5 @@
 // The DEM study-file parser: every [dem] key, in one place (contact-model keys in
-// parse_pair_models(), the hook the model branch extends).
+// parse_pair_models(), where a new contact model adds its keys).
 #include "tdk/dem/spec.hpp"
 
 #include <algorithm>
@@ -429,7 +429,7 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
   std::mt19937_64 rng(seed);
   const MemoryLimit lim = memory_limit(s);
   for (auto ps : s.sections("particles")) parse_particles(ps, mats, base_dir, rng, lim, d.particles);
-  parse_bonded(s, mats, base_dir, d);  // dem-bonds: bond materials, chains, bonds (bond_spec.cpp)
+  parse_bonded(s, mats, base_dir, d);  // bond materials, chains, bonds (bond_spec.cpp)
   if (d.particles.empty()) s.problem("particles", "no particles", "add a [[dem.particles]] table (kind = \"csv\" or \"lattice\")");
 
   // --- Every material pair that can meet must have contact parameters ---
@@ -500,7 +500,7 @@ std::vector<std::string> validate_dem_spec(const DemSpec& d, io::Section root) {
               fmt::format("use time_step_s <= {:.3g} (20 % of it), or set allow_large_time_step = true", 0.2 * c.rayleigh_s));
   else if (c.fraction > 0.2)
     warnings.push_back(fmt::format("time step is {:.0f} % of the Rayleigh time {:.3g} s (more than 20 %)", 100 * c.fraction, c.rayleigh_s));
-  check_bond_time_step(d, s, warnings);  // dem-bonds
+  check_bond_time_step(d, s, warnings);
   if (c.steps_per_collision < 20)
     warnings.push_back(fmt::format("only {:.1f} steps per Hertz collision at {:g} m/s (t_c = {:.3g} s): forces are under-resolved",
                                    c.steps_per_collision, d.impact_speed, c.hertz_s));
