@@ -1,4 +1,4 @@
-// dem-bonds: the bonded-particle keys of a [dem] study (bond materials per material pair, chains of
+// The bonded-particle keys of a [dem] study (bond materials per material pair, chains of
 // bonded spheres for roots and fibres, bonds between touching particles or from a CSV, local
 // damping) and the time-step check against the bonds' stiffness. See docs/dem.md, "Bonds".
 #include <algorithm>

@@ -80,7 +80,7 @@ void fields(IO& io, S& s) {
   io.vec(nl.ovf_begin); io.vec(nl.ovf_row); io.vec(nl.ovf_slot); io.vec(nl.wall_mask);
   io.vec(nl.x_build); io.vec(nl.wall_disp_build);
   io.pod(nl.builds); io.pod(s.step); io.pod(s.r_max);
-  io.vec(s.bonds.list); io.pod(s.bonds.broken);  // dem-bonds
+  io.vec(s.bonds.list); io.pod(s.bonds.broken);
 }
 
 // Added in format 02: the last build's step and particle bounds (the reach of turning plane walls,

@@ -46,7 +46,7 @@ State make_state(const Model& model, const std::vector<ParticleInit>& particles,
   }
   s.wall_shear.assign(n * model.walls.size(), Vec3{});
   if (model.uses_aux) s.wall_aux.assign(n * model.walls.size(), ContactAux{});
-  init_bonded(model, s, bonds);  // dem-bonds
+  init_bonded(model, s, bonds);
   rebuild(model, s);
   compute_forces(model, s, threads);
   return s;
@@ -87,7 +87,7 @@ bool advance(const Model& model, State& s, long steps, int threads) {
     const double dmax2 = *std::max_element(chunk_max.begin(), chunk_max.end());
     ++s.step;
     const double t = static_cast<double>(s.step) * dt;
-    hold_particles(model, s);  // dem-bonds: held particles back on their path
+    hold_particles(model, s);  // held particles back on their path
 
     // --- Rebuild when two particles, or a particle and a wall, may have closed the skin ---
     double wall_d = 0.0;
@@ -113,7 +113,7 @@ bool advance(const Model& model, State& s, long steps, int threads) {
       }
       chunk_bad[c] = b ? 1 : 0;
     });
-    hold_particles(model, s);  // dem-bonds
+    hold_particles(model, s);
     if (std::find(chunk_bad.begin(), chunk_bad.end(), 1) != chunk_bad.end()) return false;
   }
   return true;

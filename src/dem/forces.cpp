@@ -557,7 +557,7 @@ void compute_forces(const Model& model, State& s, int threads) {
   if (!model.meshes.empty())
     add_mesh_wall_forces(model, s, threads);
 
-  // --- Bonds, point loads, local damping: after every other force (dem-bonds, bonded.cpp) ---
+  // --- Bonds, point loads, local damping: after every other force (bonded.cpp) ---
   add_bonded_forces(model, s, threads);
 
   // --- Wall loads: block partial sums in block order ---

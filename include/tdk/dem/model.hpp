@@ -73,7 +73,7 @@ struct Model {
   ModelCombo combo = ModelCombo::kHertzCdt;  ///< the kernel instance (set by finalize_model)
   double max_gap = 0.0;           ///< largest interaction_gap of any pair (m)
   bool uses_aux = false;          ///< some pair's model keeps ContactAux history (set by finalize_model)
-  BondedModel bonded;             ///< dem-bonds: bond materials, held particles, loads (bonded.hpp)
+  BondedModel bonded;             ///< bond materials, held particles, loads (bonded.hpp)
 
   const PairParams& pair(int a, int b) const {
     return pairs[static_cast<std::size_t>(a) * materials.size() + static_cast<std::size_t>(b)];

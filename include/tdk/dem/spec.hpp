@@ -15,7 +15,7 @@ namespace tdk::dem {
 struct DemSpec {
   Model model;
   std::vector<ParticleInit> particles;
-  std::vector<BondInit> bonds;    ///< dem-bonds: bonds by index into `particles`
+  std::vector<BondInit> bonds;    ///< bonds by index into `particles`
   double duration = 0.1;          ///< simulated time (s)
   double output_interval = 0.01;  ///< between VTP frames (s); 0: first and last only
   double record_interval = 1e-3;  ///< between time-series rows (s)

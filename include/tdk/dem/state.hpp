@@ -61,7 +61,7 @@ struct State {
   std::vector<ContactAux> wall_aux;            ///< model history per (particle, wall); empty unless used
   std::vector<Vec3> wall_force, wall_torque;  ///< load on each wall (N, N m), about its moving point
   NeighborList nl;
-  BondState bonds;           ///< dem-bonds: parallel bonds by particle id (bonded.hpp)
+  BondState bonds;           ///< parallel bonds by particle id (bonded.hpp)
   MeshWallState mesh_walls;  ///< triangle-mesh contact history and loads (in checkpoints since format 02)
   long step = 0;        ///< steps taken; time = step * dt
   double r_max = 0.0;   ///< largest radius (m)
