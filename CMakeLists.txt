@@ -12,12 +12,13 @@ option(TDK_BUILD_TESTS "Build the test suite" ON)
 option(TDK_BUILD_BENCH "Build the Google Benchmark programs in bench/" OFF)
 option(TDK_WITH_MPI "tdk sweep --mpi with OpenMPI, when found" ON)
 option(TDK_NATIVE "Add -march=native (benchmarks only; the default build is portable)" OFF)
-option(TDK_FUZZ "Build the libFuzzer program tests/fuzz (clang only; ASan + UBSan + coverage)" OFF)
+option(TDK_FUZZ "Build the libFuzzer program tests/fuzz (clang only; ASan + UBSan + coverage; the asan preset)" OFF)
 
 include(cmake/TdkWarnings.cmake)
 
-# A compiler cache where one is installed (developer machines; CI's fresh machine has none, so
-# this changes nothing there). Worktrees share hits when ccache's base_dir covers them.
+# A compiler cache where one is installed (`./dev deps` installs ccache). No object holds the path of
+# its clone (the tests find the tree at run time), so clones and worktrees share hits when ccache's
+# base_dir covers them (.ci/run sets CCACHE_BASEDIR to its clone); a cold cache builds the same objects.
 option(TDK_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
 if(TDK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   find_program(TDK_CCACHE_PROGRAM ccache)

@@ -11,17 +11,18 @@ endif()
 if(TDK_WERROR)
   target_compile_options(tdk_options INTERFACE -Werror)
 endif()
-if(TDK_SANITIZE)
-  target_compile_options(tdk_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  target_link_options(tdk_options INTERFACE -fsanitize=address,undefined)
+# The sanitizers, and with TDK_FUZZ libFuzzer's coverage instrumentation on every tdk source beside
+# them (clang only): one build then serves the sanitizer suite and the fuzz program, which alone
+# links -fsanitize=fuzzer (tests/fuzz).
+if(TDK_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "TDK_FUZZ needs clang (libFuzzer): configure with the `asan` preset")
 endif()
-if(TDK_FUZZ)
-  # libFuzzer's coverage instrumentation on every tdk source, with the sanitizers that turn a silent
-  # memory error into a finding; the fuzz program itself links -fsanitize=fuzzer (tests/fuzz).
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "TDK_FUZZ needs clang (libFuzzer): configure with the `fuzz` preset")
+if(TDK_SANITIZE OR TDK_FUZZ)
+  set(_tdk_sanitizers address,undefined)
+  if(TDK_FUZZ)
+    set(_tdk_sanitizers fuzzer-no-link,address,undefined)
   endif()
-  target_compile_options(tdk_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+  target_compile_options(tdk_options INTERFACE -fsanitize=${_tdk_sanitizers} -fno-omit-frame-pointer
                                                -fno-sanitize-recover=undefined)
   target_link_options(tdk_options INTERFACE -fsanitize=address,undefined)
 endif()

@@ -1,5 +1,8 @@
 # One test executable per module folder (tests/<module>/*_test.cpp), discovered by CTest.
 find_package(GTest REQUIRED)
+# The source tree's path, read by the tests at run time (tests/common/paths.hpp): no path is compiled
+# into a test object, so the objects of two clones are the same and a compiler cache serves both.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/tdk_source_dir.txt "${PROJECT_SOURCE_DIR}\n")
 include(GoogleTest)
 file(GLOB TDK_TEST_MODULES LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(mod ${TDK_TEST_MODULES})
@@ -10,9 +13,6 @@ foreach(mod ${TDK_TEST_MODULES})
       target_link_libraries(tdk_${mod}_tests PRIVATE tdk::tdk GTest::gtest_main GTest::gmock tdk::options)
       # tests/common: the shared fixtures (CLI runner, study headers), as "common/....hpp".
       target_include_directories(tdk_${mod}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-      target_compile_definitions(tdk_${mod}_tests PRIVATE
-        TDK_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/${mod}/testdata"
-        TDK_CLI_PATH="$<TARGET_FILE:tdk_cli>")
       add_dependencies(tdk_${mod}_tests tdk_cli)
       # A unity build (the ci and asan presets) batches libtdk's sources, not the tests: test files
       # keep their own file-local helpers and constants under the same names.

@@ -35,7 +35,7 @@ VerbResult run_gear(const Invocation& inv, Mode mode) {
   VerbResult r;
   r.json = tt.json;
   r.text = tt.text;
-  r.section = report::Section("gear-teeth", "seed 002: teeth on the noncircular gears (simulated generation)");
+  r.section = report::Section("gear-teeth", "Teeth on the noncircular gears of the planting mechanism (Chen et al. 2026), by simulated generation");
   r.section.paragraph(tt.text);
   teeth_report(tt, teeth, r.section);
   if (inv.write_files) {

@@ -167,7 +167,7 @@ io::Study load_study(const Invocation& inv) {
 
 std::filesystem::path examples_dir() {
   if (const char* e = std::getenv("TDK_EXAMPLES_DIR"); e && *e) return e;
-  return std::filesystem::path(TDK_SOURCE_DIR) / "examples";
+  return std::filesystem::path(kSourceDir) / "examples";
 }
 
 namespace {

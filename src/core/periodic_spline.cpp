@@ -65,25 +65,30 @@ void PeriodicSpline::locate(double t, std::size_t& k, double& h, double& turns) 
   h = u - t_[k];
 }
 
+PeriodicSpline::Interval PeriodicSpline::interval(double t) const {
+  Interval i{};
+  locate(t, i.k, i.x, i.turns);
+  const std::size_t n = t_.size();
+  i.kp = (i.k + 1) % n;
+  i.w = i.k + 1 < n ? t_[i.k + 1] - t_[i.k] : t_[0] + period_ - t_[i.k];
+  i.a = (i.w - i.x) / i.w;
+  i.b = i.x / i.w;
+  return i;
+}
+
 double PeriodicSpline::value(double t) const {
-  std::size_t k;
-  double x, turns;
-  locate(t, k, x, turns);
-  const std::size_t n = t_.size(), kp = (k + 1) % n;
-  const double w = k + 1 < n ? t_[k + 1] - t_[k] : t_[0] + period_ - t_[k];
-  const double a = (w - x) / w, b = x / w;
-  const double v = a * y_[k] + b * y_[kp] + ((a * a * a - a) * m_[k] + (b * b * b - b) * m_[kp]) * w * w / 6.0;
-  return v + increment_ / period_ * (t_[k] + x) + turns * increment_;
+  const Interval i = interval(t);
+  const double a = i.a, b = i.b, w = i.w;
+  const double v =
+      a * y_[i.k] + b * y_[i.kp] + ((a * a * a - a) * m_[i.k] + (b * b * b - b) * m_[i.kp]) * w * w / 6.0;
+  return v + increment_ / period_ * (t_[i.k] + i.x) + i.turns * increment_;
 }
 
 double PeriodicSpline::derivative(double t) const {
-  std::size_t k;
-  double x, turns;
-  locate(t, k, x, turns);
-  const std::size_t n = t_.size(), kp = (k + 1) % n;
-  const double w = k + 1 < n ? t_[k + 1] - t_[k] : t_[0] + period_ - t_[k];
-  const double a = (w - x) / w, b = x / w;
-  const double d = (y_[kp] - y_[k]) / w + ((1.0 - 3.0 * a * a) * m_[k] + (3.0 * b * b - 1.0) * m_[kp]) * w / 6.0;
+  const Interval i = interval(t);
+  const double a = i.a, b = i.b, w = i.w;
+  const double d =
+      (y_[i.kp] - y_[i.k]) / w + ((1.0 - 3.0 * a * a) * m_[i.k] + (3.0 * b * b - 1.0) * m_[i.kp]) * w / 6.0;
   return d + increment_ / period_;
 }
 

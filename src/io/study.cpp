@@ -287,7 +287,10 @@ Study Study::empty(const Overrides& overrides) {
 }
 
 void Study::apply_overrides(const Overrides& o) {
-  for (const auto& [key, value] : o) {
+  for (const auto& entry : o) {
+    // Named references, not a structured binding: Clang 14 cannot capture a binding in the lambda.
+    const std::string& key = entry.first;
+    const std::string& value = entry.second;
     hash_ = fnv1a64(key + "=" + value, hash_);
     overridden_.insert(key);
     auto refuse = [&](std::string message, std::string hint) {

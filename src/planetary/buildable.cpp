@@ -29,6 +29,19 @@ constexpr double kReqMarginLength = 0.3e-3;
 constexpr int kGeom = 7;           // A_x, A_y, L1, L2, θ10, θ20, clamp offset
 
 // Precomputed harmonics on the grid, and the evaluation of one candidate.
+// The mechanism's geometry from the first kGeom entries of a search vector, in that order.
+TrainDesign geometry_of(const std::vector<double>& x, const BuildableOptions& o) {
+  TrainDesign d;
+  d.A = Vec2(x[0], x[1]);
+  d.L1 = x[2];
+  d.L2 = x[3];
+  d.theta10 = x[4];
+  d.theta20 = x[5];
+  d.clamp_offset = x[6];
+  d.direction = o.direction;
+  return d;
+}
+
 struct Evaluator {
   const std::vector<Pose>& q;
   const BuildableOptions& o;
@@ -89,14 +102,7 @@ struct Evaluator {
     std::vector<double> psi(um + 1, 0.0);
     const double hstep = kTwoPi / m;
     for (std::size_t j = 0; j < um; ++j) psi[j + 1] = psi[j] + 0.5 * hstep * (ip[j] + ip[(j + 1) % um]);
-    TrainDesign d;
-    d.A = Vec2(z[0], z[1]);
-    d.L1 = z[2];
-    d.L2 = z[3];
-    d.theta10 = z[4];
-    d.theta20 = z[5];
-    d.clamp_offset = z[6];
-    d.direction = o.direction;
+    TrainDesign d = geometry_of(z, o);
     for (std::size_t i = 0; i < q.size(); ++i) {
       const double a = i == 0 ? 0.0 : z[nx + i - 1];
       const Pose p = clamp_pose(d, a, psi_at(psi, ip, a));
@@ -329,14 +335,7 @@ struct Evaluator {
 };
 
 TrainDesign design_of(const std::vector<double>& x, const BuildableOptions& o, int samples) {
-  TrainDesign d;
-  d.A = Vec2(x[0], x[1]);
-  d.L1 = x[2];
-  d.L2 = x[3];
-  d.theta10 = x[4];
-  d.theta20 = x[5];
-  d.clamp_offset = x[6];
-  d.direction = o.direction;
+  TrainDesign d = geometry_of(x, o);
   d.a12 = o.a12;
   d.a34 = o.a34;
   d.inv_ratio = inv_ratio_from_fourier(std::vector<double>(x.begin() + kGeom, x.end()), samples);

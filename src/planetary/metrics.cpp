@@ -184,23 +184,23 @@ CheckList requirement_checks(const Metrics& m, const Requirements& r) {
   const double inf = std::numeric_limits<double>::infinity();
   CheckList c;
   c.add(make_check("planetary.picking_angle", "picking angle (clamp at q1)", "deg", to_deg(m.picking_angle),
-                   to_deg(r.picking_angle_min), to_deg(r.picking_angle_max), "seed 002, §1.2.1 (1)"));
+                   to_deg(r.picking_angle_min), to_deg(r.picking_angle_max), "Chen et al. 2026, §1.2.1 (1)"));
   c.add(make_check("planetary.pushing_angle", "pushing angle (clamp at the lowest point)", "deg", to_deg(m.pushing_angle),
-                   to_deg(r.pushing_angle_min), inf, "seed 002, §1.2.1 (5)"));
+                   to_deg(r.pushing_angle_min), inf, "Chen et al. 2026, §1.2.1 (5)"));
   c.add(make_check("planetary.angle_difference", "pushing − picking angle", "deg", to_deg(m.angle_difference),
-                   to_deg(r.difference_min), to_deg(r.difference_max), "seed 002, §1.2.1 (9)"));
+                   to_deg(r.difference_min), to_deg(r.difference_max), "Chen et al. 2026, §1.2.1 (9)"));
   c.add(make_check("planetary.picking_depth", "picking depth (chord q1–q3)", "mm", to_mm(m.picking_depth),
-                   to_mm(r.picking_depth_min), inf, "seed 002, §1.2.1 (3)"));
+                   to_mm(r.picking_depth_min), inf, "Chen et al. 2026, §1.2.1 (3)"));
   c.add(make_check("planetary.gearbox_radius", "gearbox rotation radius", "mm", to_mm(m.gearbox_radius), -inf,
-                   to_mm(r.gearbox_radius_max), "seed 002, §1.2.1 (10)"));
+                   to_mm(r.gearbox_radius_max), "Chen et al. 2026, §1.2.1 (10)"));
   c.add(make_check("planetary.planting_depth", "planting depth below the surface", "mm", to_mm(m.planting_depth),
-                   to_mm(r.planting_depth_min), to_mm(r.planting_depth_max), "seed 002, §1.2.1 (7)"));
+                   to_mm(r.planting_depth_min), to_mm(r.planting_depth_max), "Chen et al. 2026, §1.2.1 (7)"));
   c.add(make_check("planetary.hole_width", "hole width (dynamic path below the surface)", "mm", to_mm(m.hole_width),
-                   -inf, to_mm(r.hole_width_max), "seed 002, §1.2.1 (6)"));
+                   -inf, to_mm(r.hole_width_max), "Chen et al. 2026, §1.2.1 (6)"));
   c.add(make_check("planetary.uprightness", "uprightness (seedling axis to the ground at planting)", "deg",
-                   to_deg(m.uprightness), to_deg(r.uprightness_min), 90.0, "seed 002, §1.2.1 (8)"));
+                   to_deg(m.uprightness), to_deg(r.uprightness_min), 90.0, "Chen et al. 2026, §1.2.1 (8)"));
   c.add(make_check("planetary.tray_clearance", "clamp clear of the seedling box, q3 → q10", "mm", to_mm(m.tray_clearance),
-                   to_mm(r.tray_clearance_min), inf, "seed 002, §1.2.1 (4) and Table 1 (q4)"));
+                   to_mm(r.tray_clearance_min), inf, "Chen et al. 2026, §1.2.1 (4) and Table 1 (q4)"));
   // Say which requirements the search enforced.
   for (auto& k : c.checks)
     for (unsigned i = 0; i < kRequirementCount; ++i)

@@ -219,15 +219,38 @@ report::StudyResult present_job(const ThinStudy& study, const JobResult& result,
 
 // ---- sweep ----
 
-report::StudyResult run_sweep(const ThinStudy& study, const JobResult& result, const SweepSpec& w, const Rerun& rerun,
-                              const RunOptions& opts, io::Sink& o) {
-  const Job base{study, result};
-  report::StudyResult out;
-  out.section = report::Section("thin_sweep", base.study.title + ": sensitivities");
-  out.text = fmt::format("base: {:.2f} plants/min, {:.1f} s per tray\n", base.result.timing.plants_per_min,
-                         base.result.timing.total);
-  Table curves({"curve", "value", "plants_per_min", "time_per_tray_s", "wait_for_spacing_s", "binding"});
-  std::vector<std::pair<std::string, std::string>> figures;
+namespace {
+
+// The one-at-a-time curves: throughput against each curve's values, a table, one figure a curve.
+struct CurvesPart {
+  Table curves{{"curve", "value", "plants_per_min", "time_per_tray_s", "wait_for_spacing_s", "binding"}};
+  std::vector<std::pair<std::string, std::string>> figures;  // file name, SVG
+};
+
+plot::Figure curve_figure(const SweepCurve& c, const std::vector<double>& x, const std::vector<double>& y,
+                          const ThinStudy& study) {
+  plot::Figure f;
+  f.title = "Throughput against " + c.name;
+  f.xlabel = c.label;
+  f.ylabel = "plants per minute";
+  plot::Style st_m;
+  st_m.marker = "o";
+  f.line(x, y, "tdk", st_m);
+  if (study.paper.plants_per_min) {
+    plot::Style ref;
+    ref.dash = "6 3";
+    ref.color = "#cc0000";
+    f.hline(*study.paper.plants_per_min, fmt::format("the paper's {:.0f} plants/min", *study.paper.plants_per_min),
+            ref);
+  }
+  f.ymin = 0.0;
+  f.legend = plot::LegendPos::kLowerRight;
+  return f;
+}
+
+CurvesPart sweep_curves(const ThinStudy& study, const SweepSpec& w, const Rerun& rerun, const RunOptions& opts,
+                        report::StudyResult& out) {
+  CurvesPart part;
   json curves_j = json::array();
   std::size_t done = 0, total = 0;
   for (const auto& c : w.curves) total += c.values.size();
@@ -238,115 +261,128 @@ report::StudyResult run_sweep(const ThinStudy& study, const JobResult& result, c
       if (opts.cancelled()) throw Cancelled();
       opts.report(static_cast<double>(done++) / static_cast<double>(std::max<std::size_t>(1, total)), c.name);
       const JobResult r = rerun({{c.keys, v}});
-      curves.add_row({c.name, v, r.timing.plants_per_min, r.timing.total, r.timing.wait_for_spacing, r.binding});
+      part.curves.add_row({c.name, v, r.timing.plants_per_min, r.timing.total, r.timing.wait_for_spacing, r.binding});
       x.push_back(v);
       y.push_back(r.timing.plants_per_min);
     }
-    plot::Figure f;
-    f.title = "Throughput against " + c.name;
-    f.xlabel = c.label;
-    f.ylabel = "plants per minute";
-    plot::Style st_m;
-    st_m.marker = "o";
-    f.line(x, y, "tdk", st_m);
-    if (base.study.paper.plants_per_min) {
-      plot::Style ref;
-      ref.dash = "6 3";
-      ref.color = "#cc0000";
-      f.hline(*base.study.paper.plants_per_min,
-              fmt::format("the paper's {:.0f} plants/min", *base.study.paper.plants_per_min), ref);
-    }
-    f.ymin = 0.0;
-    f.legend = plot::LegendPos::kLowerRight;
-    figures.emplace_back(fmt::format("sweep_{}.svg", ci + 1), f.svg());
-    out.section.figure(f.svg(), "Throughput against " + c.name + " (the other inputs as in the study)");
+    const std::string svg = curve_figure(c, x, y, study).svg();
+    part.figures.emplace_back(fmt::format("sweep_{}.svg", ci + 1), svg);
+    out.section.figure(svg, "Throughput against " + c.name + " (the other inputs as in the study)");
     curves_j.push_back({{"name", c.name}, {"keys", c.keys}, {"values", x}, {"plants_per_min", y}});
     out.text +=
         fmt::format("{}: {:.2f} … {:.2f} plants/min over {} … {}\n", c.name, y.front(), y.back(), x.front(), x.back());
   }
   out.json = {{"capability", "thin sweep"}, {"curves", curves_j}};
-  out.section.table(curves, "One-at-a-time sweeps", 4);
+  out.section.table(part.curves, "One-at-a-time sweeps", 4);
+  return part;
+}
 
-  // The design: runs from the doe engine, throughput of each, a quadratic model by the doe engine.
-  Table doe_data;
-  std::string doe_toml;
+// The design: runs from the doe engine, throughput of each, a quadratic model by the doe engine.
+struct DesignPart {
+  Table data;
+  std::string toml;  // the study file for `tdk doe analyze sweep_doe.toml`
   Table coef;
-  if (w.design != "none" && !w.factors.empty()) {
-    const int k = static_cast<int>(w.factors.size());
-    const doe::Design d = w.design == "box_behnken" ? doe::box_behnken(k, w.centre_points)
-                          : w.design == "factorial"
-                              ? doe::full_factorial(k)
-                              : doe::central_composite(k, doe::CcdType::kFaceCentred, 1.0, w.centre_points);
-    std::vector<std::string> cols = {"run"};
-    for (const auto& f : w.factors) cols.push_back(f.name);
-    for (const auto& f : w.factors) cols.push_back(f.name + (f.unit.empty() ? "" : "_" + f.unit));
-    cols.emplace_back("plants_per_min");
-    cols.emplace_back("time_per_tray_s");
-    doe_data = Table(cols);
-    Eigen::MatrixXd X(d.rows(), k);
-    Eigen::VectorXd Y(d.rows());
-    for (int run = 0; run < d.rows(); ++run) {
-      if (opts.cancelled()) throw Cancelled();
-      std::vector<std::pair<std::vector<std::string>, double>> set;
-      std::vector<Cell> row = {static_cast<long long>(run + 1)};
-      std::vector<Cell> actual;
-      for (int f = 0; f < k; ++f) {
-        const auto& F = w.factors[static_cast<std::size_t>(f)];
-        const double c = d.coded(run, f);
-        const double v = 0.5 * (F.low + F.high) + 0.5 * (F.high - F.low) * c;
-        set.emplace_back(F.keys, v);
-        X(run, f) = c;
-        row.emplace_back(c);
-        actual.emplace_back(v);
-      }
-      const JobResult r = rerun(set);
-      Y(run) = r.timing.plants_per_min;
-      row.insert(row.end(), actual.begin(), actual.end());
-      row.emplace_back(r.timing.plants_per_min);
-      row.emplace_back(r.timing.total);
-      doe_data.add_row(std::move(row));
-    }
-    doe::RegressionSpec rs;
-    std::string names, lows, highs, units;
-    for (const auto& f : w.factors) {
-      rs.factors.push_back(f.name);
-      rs.centre.push_back(0.5 * (f.low + f.high));
-      rs.half.push_back(0.5 * (f.high - f.low));
-      const std::string sep = names.empty() ? "" : ", ";
-      names += sep + "\"" + f.name + "\"";
-      lows += sep + fmt::format("{:.17g}", f.low);
-      highs += sep + fmt::format("{:.17g}", f.high);
-      units += sep + "\"" + f.unit + "\"";
-    }
-    doe_toml = fmt::format(
-        "# Written by tdk thin sweep: the modelled throughput, for `tdk doe analyze sweep_doe.toml`.\n"
-        "title = \"Thinning throughput ({} design)\"\nmethod = \"regression\"\n"
-        "data = \"sweep_doe.csv\"\nfactors = [{}]\nunits = [{}]\ncoded = true\n"
-        "low = [{}]\nhigh = [{}]\nresponses = [\"plants_per_min\"]\nmodel = \"quadratic\"\n",
-        d.name, names, units, lows, highs);
-    out.section.table(doe_data, fmt::format("{}: {} runs", d.name, d.rows()), 4);
-    try {
-      const doe::RegressionResult m = doe::analyze_regression(X, Y, rs, "plants_per_min");
-      coef = Table({"term", "estimate_coded", "p"});
-      for (const auto& c : m.coefficients) coef.add_row({c.term, c.estimate, c.p});
-      out.section.paragraph(
-          fmt::format("Quadratic model in coded units: {} (R² = {:.4f})", m.equation_coded, m.fit.r2));
-      out.section.table(coef, "Coefficients of the throughput model (coded units)", 4);
-      out.json["model"] = {
-          {"equation_coded", m.equation_coded}, {"equation_actual", m.equation_actual}, {"r2", m.fit.r2}};
-      out.text += fmt::format("{} over {} runs: {} (R² = {:.4f})\n", d.name, d.rows(), m.equation_coded, m.fit.r2);
-    } catch (const std::exception& e) {
-      out.section.note(std::string("no quadratic model: ") + e.what());
-    }
-    out.json["design"] = {{"name", d.name}, {"runs", doe_data.to_json()}};
-  }
+};
 
-  o.csv("sweep_curves.csv", curves);
-  for (const auto& [name, svg] : figures) o.svg(name, svg);
-  if (!doe_data.empty()) {
-    o.csv("sweep_doe.csv", doe_data);
-    o.text("sweep_doe.toml", doe_toml);
-    if (!coef.empty()) o.csv("model_plants_per_min.csv", coef);
+doe::Design sweep_plan(const SweepSpec& w) {
+  const int k = static_cast<int>(w.factors.size());
+  if (w.design == "box_behnken") return doe::box_behnken(k, w.centre_points);
+  if (w.design == "factorial") return doe::full_factorial(k);
+  return doe::central_composite(k, doe::CcdType::kFaceCentred, 1.0, w.centre_points);
+}
+
+std::string sweep_doe_toml(const SweepSpec& w, const doe::Design& d) {
+  std::string names, lows, highs, units;
+  for (const auto& f : w.factors) {
+    const std::string sep = names.empty() ? "" : ", ";
+    names += sep + "\"" + f.name + "\"";
+    lows += sep + fmt::format("{:.17g}", f.low);
+    highs += sep + fmt::format("{:.17g}", f.high);
+    units += sep + "\"" + f.unit + "\"";
+  }
+  return fmt::format(
+      "# Written by tdk thin sweep: the modelled throughput, for `tdk doe analyze sweep_doe.toml`.\n"
+      "title = \"Thinning throughput ({} design)\"\nmethod = \"regression\"\n"
+      "data = \"sweep_doe.csv\"\nfactors = [{}]\nunits = [{}]\ncoded = true\n"
+      "low = [{}]\nhigh = [{}]\nresponses = [\"plants_per_min\"]\nmodel = \"quadratic\"\n",
+      d.name, names, units, lows, highs);
+}
+
+DesignPart sweep_design(const SweepSpec& w, const Rerun& rerun, const RunOptions& opts, report::StudyResult& out) {
+  DesignPart part;
+  const int k = static_cast<int>(w.factors.size());
+  const doe::Design d = sweep_plan(w);
+  std::vector<std::string> cols = {"run"};
+  for (const auto& f : w.factors) cols.push_back(f.name);
+  for (const auto& f : w.factors) cols.push_back(f.name + (f.unit.empty() ? "" : "_" + f.unit));
+  cols.emplace_back("plants_per_min");
+  cols.emplace_back("time_per_tray_s");
+  part.data = Table(cols);
+  Eigen::MatrixXd X(d.rows(), k);
+  Eigen::VectorXd Y(d.rows());
+  for (int run = 0; run < d.rows(); ++run) {
+    if (opts.cancelled()) throw Cancelled();
+    std::vector<std::pair<std::vector<std::string>, double>> set;
+    std::vector<Cell> row = {static_cast<long long>(run + 1)};
+    std::vector<Cell> actual;
+    for (int f = 0; f < k; ++f) {
+      const auto& F = w.factors[static_cast<std::size_t>(f)];
+      const double c = d.coded(run, f);
+      const double v = 0.5 * (F.low + F.high) + 0.5 * (F.high - F.low) * c;
+      set.emplace_back(F.keys, v);
+      X(run, f) = c;
+      row.emplace_back(c);
+      actual.emplace_back(v);
+    }
+    const JobResult r = rerun(set);
+    Y(run) = r.timing.plants_per_min;
+    row.insert(row.end(), actual.begin(), actual.end());
+    row.emplace_back(r.timing.plants_per_min);
+    row.emplace_back(r.timing.total);
+    part.data.add_row(std::move(row));
+  }
+  doe::RegressionSpec rs;
+  for (const auto& f : w.factors) {
+    rs.factors.push_back(f.name);
+    rs.centre.push_back(0.5 * (f.low + f.high));
+    rs.half.push_back(0.5 * (f.high - f.low));
+  }
+  part.toml = sweep_doe_toml(w, d);
+  out.section.table(part.data, fmt::format("{}: {} runs", d.name, d.rows()), 4);
+  try {
+    const doe::RegressionResult m = doe::analyze_regression(X, Y, rs, "plants_per_min");
+    part.coef = Table({"term", "estimate_coded", "p"});
+    for (const auto& c : m.coefficients) part.coef.add_row({c.term, c.estimate, c.p});
+    out.section.paragraph(fmt::format("Quadratic model in coded units: {} (R² = {:.4f})", m.equation_coded, m.fit.r2));
+    out.section.table(part.coef, "Coefficients of the throughput model (coded units)", 4);
+    out.json["model"] = {
+        {"equation_coded", m.equation_coded}, {"equation_actual", m.equation_actual}, {"r2", m.fit.r2}};
+    out.text += fmt::format("{} over {} runs: {} (R² = {:.4f})\n", d.name, d.rows(), m.equation_coded, m.fit.r2);
+  } catch (const std::exception& e) {
+    out.section.note(std::string("no quadratic model: ") + e.what());
+  }
+  out.json["design"] = {{"name", d.name}, {"runs", part.data.to_json()}};
+  return part;
+}
+
+}  // namespace
+
+report::StudyResult run_sweep(const ThinStudy& study, const JobResult& result, const SweepSpec& w, const Rerun& rerun,
+                              const RunOptions& opts, io::Sink& o) {
+  report::StudyResult out;
+  out.section = report::Section("thin_sweep", study.title + ": sensitivities");
+  out.text = fmt::format("base: {:.2f} plants/min, {:.1f} s per tray\n", result.timing.plants_per_min,
+                         result.timing.total);
+  const CurvesPart curves = sweep_curves(study, w, rerun, opts, out);
+  DesignPart design;
+  if (w.design != "none" && !w.factors.empty()) design = sweep_design(w, rerun, opts, out);
+
+  o.csv("sweep_curves.csv", curves.curves);
+  for (const auto& [name, svg] : curves.figures) o.svg(name, svg);
+  if (!design.data.empty()) {
+    o.csv("sweep_doe.csv", design.data);
+    o.text("sweep_doe.toml", design.toml);
+    if (!design.coef.empty()) o.csv("model_plants_per_min.csv", design.coef);
   }
   return out;
 }

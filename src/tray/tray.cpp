@@ -77,15 +77,15 @@ const std::vector<Tray>& catalogue() {
     j288.depth = from_mm(40);
     v.push_back(j288);
     // The seed's measured trays (seed 001, §2.2 (1)-(2)); footprint taken as the Chinese standard.
-    Tray s72 = make("seed001_72", "72-cell of seed 001 (40/22/40 mm)", 6, 12, 540, 280,
-                    "seed 001, §2.2: top 40, bottom 22, depth 40 mm, ridge 11.2° measured");
+    Tray s72 = make("seed001_72", "72-cell of Cui et al. 2022 (40/22/40 mm)", 6, 12, 540, 280,
+                    "Cui et al. 2022, §2.2: top 40, bottom 22, depth 40 mm, ridge 11.2° measured");
     s72.cell_top = from_mm(40);
     s72.cell_bottom = from_mm(22);
     s72.depth = from_mm(40);
     s72.ridge_measured = units::to_rad(11.2);
     v.push_back(s72);
-    Tray s128 = make("seed001_128", "128-cell of seed 001 (30/13/36 mm)", 8, 16, 540, 280,
-                     "seed 001, §2.2: top 30, bottom 13, depth 36 mm, ridge 11.9° measured");
+    Tray s128 = make("seed001_128", "128-cell of Cui et al. 2022 (30/13/36 mm)", 8, 16, 540, 280,
+                     "Cui et al. 2022, §2.2: top 30, bottom 13, depth 36 mm, ridge 11.9° measured");
     s128.cell_top = from_mm(30);
     s128.cell_bottom = from_mm(13);
     s128.depth = from_mm(36);

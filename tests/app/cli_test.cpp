@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "tdk/core/error.hpp"
 
 #include "common/cli.hpp"
@@ -228,13 +229,14 @@ TEST(Cli, SigintExits130AndLeavesNoHalfWrittenFile) {
   if (studies < 2) GTEST_SKIP() << "needs a demo long enough to interrupt";
   if (const auto m = missing_demo_files(); !m.empty()) GTEST_SKIP() << "demo studies not in examples/ yet:" << m;
   const fs::path dir = scratch("sigint");
+  const std::string cli = TDK_CLI_PATH;  // found before the fork: the child only execs
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
     const std::string out = (dir / "d").string();
     std::freopen("/dev/null", "w", stdout);
     std::freopen("/dev/null", "w", stderr);
-    ::execl(TDK_CLI_PATH, TDK_CLI_PATH, "demo", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
+    ::execl(cli.c_str(), cli.c_str(), "demo", "-q", "-o", out.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Interrupt once the first study has written something (or after 3 s), as Ctrl-C would.

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "common/paths.hpp"
+
 extern "C" char** environ;  // NOLINT: POSIX, for posix_spawn
 
 namespace tdk::test {

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "helpers.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/spec.hpp"

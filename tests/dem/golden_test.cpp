@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "common/paths.hpp"
 #include "helpers.hpp"
 #include "tdk/dem/bench_case.hpp"
 #include "tdk/dem/contact_models.hpp"
@@ -187,7 +188,7 @@ constexpr std::uint64_t kPeerBedHash20 = 0x76bcdd3ce7b644b3;
 
 TEST(PinnedHash, PeerBedAfterTwentyStepsAtOneAndTwoThreads) {
   // The peer bed's study with tdk's own conventions (examples/dem_peer_bed.toml selects the peer's).
-  BenchCase c = load_bench_case(TDK_SOURCE_DIR "/examples/dem_peer_bed.toml");
+  BenchCase c = load_bench_case(TDK_SOURCE_DIR + "/examples/dem_peer_bed.toml");
   for (PairParams& p : c.model.pairs) p.conventions = Conventions::kTdk;
   finalize_model(c.model);
   for (int threads : {1, 2}) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <numbers>
 
+#include "common/paths.hpp"
 #include "tdk/dem/engine.hpp"
 
 namespace tdk::dem::test {

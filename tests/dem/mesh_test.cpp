@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 
+#include "common/paths.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/mesh.hpp"
 #include "tdk/dem/mesh_motion.hpp"

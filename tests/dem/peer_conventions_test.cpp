@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "common/paths.hpp"
 #include "helpers.hpp"
 #include "tdk/dem/bench_case.hpp"
 #include "tdk/dem/forces.hpp"
@@ -138,7 +139,7 @@ TEST(PeerConventions, CdtTorqueIsReducedByTheTwistOnlyWithLiggghtsConventions) {
 // The study both codes run (bench/peer.py) and `tdk dem bench` times: the peer's definitions on the
 // batched Hertz-Mindlin + CDT kernel, 20,000 spheres, six walls, 4.41 contacts per particle at rest.
 TEST(PeerConventions, PeerBedStudySelectsThePeersDefinitions) {
-  const BenchCase c = load_bench_case(TDK_SOURCE_DIR "/examples/dem_peer_bed.toml");
+  const BenchCase c = load_bench_case(TDK_SOURCE_DIR + "/examples/dem_peer_bed.toml");
   ASSERT_EQ(c.particles.size(), 20000u);
   ASSERT_EQ(c.model.pairs.size(), 1u);
   EXPECT_EQ(c.model.pairs[0].conventions, Conventions::kLiggghts);

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/paths.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/forces.hpp"

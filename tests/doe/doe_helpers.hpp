@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/paths.hpp"
 #include "tdk/io/csv.hpp"
 
 namespace tdk::doe::test {

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "common/cli.hpp"
 
 namespace {
@@ -164,7 +165,7 @@ TEST(FeedCli, OneSigtermStopsALongSimulationWithinASecondWithExit130) {
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, TDK_CLI_PATH, &fa, nullptr, argv.data(), environ), 0);
+  ASSERT_EQ(posix_spawn(&pid, TDK_CLI_PATH.c_str(), &fa, nullptr, argv.data(), environ), 0);
   posix_spawn_file_actions_destroy(&fa);
   // Wait until tdk handles SIGTERM (Linux: the SigCgt mask in /proc), so that a slow start under the
   // sanitizers cannot end it by the default action; then let it run into the simulation.

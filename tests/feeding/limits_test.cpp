@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/paths.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/feeding/limits.hpp"
 #include "tdk/feeding/study.hpp"

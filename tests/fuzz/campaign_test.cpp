@@ -20,6 +20,8 @@
 #include <thread>
 #include <vector>
 
+#include "common/paths.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "common/paths.hpp"
 #include "harnesses.hpp"
 
 namespace fs = std::filesystem;

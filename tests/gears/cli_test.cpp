@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "tdk/io/step.hpp"
 
 namespace fs = std::filesystem;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "common/paths.hpp"
 #include "tdk/gears/generation.hpp"
 #include "tdk/gears/mesh.hpp"
 

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "common/paths.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/io/study.hpp"

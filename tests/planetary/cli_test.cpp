@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "common/cli.hpp"
 #include "sample_design.hpp"
 
@@ -269,10 +270,11 @@ TEST(PlanetaryCli, OneCtrlCStopsTheSearchWithExit130) {
   const fs::path d = tmp("sigint");
   const std::string study = std::string(TDK_SOURCE_DIR) + "/examples/seed002_buildable.toml";
   const std::string out = (d / "out").string();
+  const std::string cli = TDK_CLI_PATH;  // found before the fork: the child only execs
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    ::execl(TDK_CLI_PATH, TDK_CLI_PATH, "planetary", "synth", study.c_str(), "-q", "-o", out.c_str(),
+    ::execl(cli.c_str(), cli.c_str(), "planetary", "synth", study.c_str(), "-q", "-o", out.c_str(),
             static_cast<char*>(nullptr));
     ::_exit(127);
   }

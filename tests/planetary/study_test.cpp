@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/paths.hpp"
 #include "sample_design.hpp"
 #include "tdk/io/study.hpp"
 #include "tdk/planetary/paper_audit.hpp"

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "common/paths.hpp"
 #include "common/cli.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/plot/layout_check.hpp"

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/sweep/calibrate.hpp"
 

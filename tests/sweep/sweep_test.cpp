@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/paths.hpp"
 #include "common/cli.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/io/atomic_file.hpp"
@@ -158,8 +159,7 @@ TEST(SweepRun, TwoMpiRanksGiveTheBitsOfOneWorker) {
   // OpenMPI refuses root without these; loopback only (--oversubscribe on a small machine).
   const std::string cmd =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
-      "mpirun -np 2 --oversubscribe '" TDK_CLI_PATH "' sweep run '" +
-      p.string() + "' --mpi -o '" + (d / "mpi").string() + "' > /dev/null 2>&1";
+      "mpirun -np 2 --oversubscribe '" + TDK_CLI_PATH + "' sweep run '" + p.string() + "' --mpi -o '" + (d / "mpi").string() + "' > /dev/null 2>&1";
   ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
   ASSERT_EQ(tdk({"sweep", "collect", p.string(), "-o", (d / "mpi").string()}), 0);
   EXPECT_EQ(io::read_file(d / "j1" / "results.csv"), io::read_file(d / "mpi" / "results.csv"));
@@ -171,7 +171,7 @@ fs::path wrapper(const fs::path& dir, const std::string& first_time) {
   const fs::path w = dir / "tdk_wrapper.sh";
   // mkdir is atomic: of two runs started at once, exactly one misbehaves.
   io::write_file_atomic(w, "#!/bin/sh\nif mkdir '" + (dir / "mark").string() + "' 2> /dev/null; then " + first_time +
-                               "; fi\nexec '" TDK_CLI_PATH "' \"$@\"\n");
+                               "; fi\nexec '" + TDK_CLI_PATH + "' \"$@\"\n");
   fs::permissions(w, fs::perms::owner_all);
   return w;
 }

@@ -41,7 +41,7 @@ AuditRow audit_compare(std::string id, std::string quantity, std::string unit, d
                        double tolerance, std::string reason);
 
 struct Audit {
-  std::string source;  ///< e.g. "seed 001"
+  std::string source;  ///< e.g. "Cui et al. 2022, Table 2"
   std::vector<AuditRow> rows;
 
   Audit& add(AuditRow row) {

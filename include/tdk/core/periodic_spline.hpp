@@ -16,6 +16,13 @@ class PeriodicSpline {
  private:
   // Locates t's interval k and the local coordinate h within it.
   void locate(double t, std::size_t& k, double& h, double& turns) const;
+  // The interval of t: its nodes k and kp (wrapping), width w, the weights a = (w − x)/w and
+  // b = x/w of the offset x into it, and the whole periods before it.
+  struct Interval {
+    std::size_t k, kp;
+    double x, w, a, b, turns;
+  };
+  Interval interval(double t) const;
   std::vector<double> t_, y_, m_;  // nodes, values (trend removed), second derivatives
   double period_, increment_;
 };
