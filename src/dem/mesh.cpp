@@ -286,13 +286,31 @@ void MeshIndex::candidates(const Vector3d& p, double radius, std::vector<int>& o
 
 void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const MeshIndex& index,
                           const Vector3d& p, double r, std::vector<MeshContact>& out, std::vector<int>& scratch) {
-  out.clear();
   scratch.clear();
   index.candidates(p, r, scratch);
-  // Closest point of every candidate triangle within reach; `hit_of` finds a triangle's by linear
-  // search (a sphere meets a handful of triangles).
-  std::vector<MeshContact>& hits = out;
+  sphere_mesh_contacts(mesh, topo, scratch, 0, scratch.size(), p, r, out);
+}
+
+void triangles_within(const TriangleMesh& mesh, const MeshIndex& index, const Vector3d& p, double radius,
+                      std::vector<int>& out, std::vector<int>& scratch) {
+  scratch.clear();
+  index.candidates(p, radius, scratch);  // ascending, unique
   for (const int t : scratch) {
+    const auto& tri = mesh.triangles[t];
+    const ClosestPoint cp = closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+    if ((p - cp.point).squaredNorm() <= radius * radius) out.push_back(t);
+  }
+}
+
+void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& candidates,
+                          std::size_t first, std::size_t last, const Vector3d& p, double r,
+                          std::vector<MeshContact>& out) {
+  out.clear();
+  // Closest point of every candidate triangle within reach; `same_point_on` finds a triangle's by
+  // linear search (a sphere meets a handful of triangles).
+  std::vector<MeshContact>& hits = out;
+  for (std::size_t k = first; k < last; ++k) {
+    const int t = candidates[k];
     const auto& tri = mesh.triangles[t];
     const ClosestPoint cp = closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
     const Vector3d d = p - cp.point;

@@ -6,14 +6,12 @@
 #include <numbers>
 #include <utility>
 
+#include "tdk/core/parallel.hpp"
 #include "tdk/dem/contact_models.hpp"
 #include "tdk/dem/model.hpp"
 #include "tdk/dem/state.hpp"
 
 namespace tdk::dem {
-
-namespace {
-}  // namespace
 
 MeshGeometry::MeshGeometry(TriangleMesh m, double cell)
     : mesh(std::move(m)), topo(build_topology(mesh)), index(mesh, cell) {
@@ -30,6 +28,113 @@ MeshWall make_mesh_wall(std::string name, TriangleMesh mesh, PrescribedMotion mo
 }
 
 namespace {
+
+// World positions of the corners of a mesh's body-frame bounds at a pose.
+std::array<Vec3, 8> bounds_corners(const MeshWall& mw, const Pose& pose) {
+  const MeshGeometry& g = *mw.geometry;
+  std::array<Vec3, 8> c;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d b{(k & 1) ? g.hi.x() : g.lo.x(), (k & 2) ? g.hi.y() : g.lo.y(), (k & 4) ? g.hi.z() : g.lo.z()};
+    c[static_cast<std::size_t>(k)] = to_vec3(mw.motion.to_world(pose, b));
+  }
+  return c;
+}
+
+// Builds mesh q's candidate lists at the current positions and pose (MeshBroadPhase).
+void build_mesh_candidates(const Model& model, const State& s, std::size_t q, const Pose& pose, double moved,
+                           int threads, MeshBroadPhase::Mesh& bm) {
+  const MeshWall& mw = model.meshes[q];
+  const MeshGeometry& g = *mw.geometry;
+  const std::size_t nm = model.materials.size(), n = s.size();
+  bm.geometry = &g;
+  bm.material = mw.material;
+  bm.gap.resize(nm);
+  double gap_max = 0.0;
+  for (std::size_t a = 0; a < nm; ++a) {
+    bm.gap[a] = model.pairs[a * nm + static_cast<std::size_t>(mw.material)].interaction_gap;
+    gap_max = std::max(gap_max, bm.gap[a]);
+  }
+  bm.corners = bounds_corners(mw, pose);
+  bm.moved_before = moved;
+  // The skin with a margin far above rounding (1e-6 of it), so a contact at the edge of validity
+  // is never lost to the last bit of a displacement.
+  const double skin = model.skin * (1.0 + 1e-6);
+  // A world box around the mesh's corners, grown by the largest reach, culls most particles before
+  // the move into the body frame.
+  Vec3 lo = bm.corners[0], hi = bm.corners[0];
+  for (const Vec3& c : bm.corners) {
+    lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+    hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+  }
+  const double grow = s.r_max + gap_max + skin;
+  lo = lo - Vec3{grow, grow, grow};
+  hi = hi + Vec3{grow, grow, grow};
+  // Chunk by chunk (the lists do not depend on the order of the chunks), then joined in order.
+  const std::size_t nchunks = (n + kMeshChunk - 1) / kMeshChunk;
+  std::vector<std::vector<int>> tris(nchunks);
+  std::vector<std::uint32_t> count(n, 0);
+  core::parallel_chunks(nchunks, std::max(1, threads), [&](std::size_t c) {
+    std::vector<int> scratch;
+    const std::size_t i1 = std::min(n, (c + 1) * kMeshChunk);
+    for (std::size_t i = c * kMeshChunk; i < i1; ++i) {
+      const Vec3& x = s.x[i];
+      if (x.x < lo.x || x.y < lo.y || x.z < lo.z || x.x > hi.x || x.y > hi.y || x.z > hi.z) continue;
+      const double radius = s.r[i] + bm.gap[s.type[i]] + skin;
+      const Eigen::Vector3d xb = mw.motion.to_body(pose, to_eigen(x));
+      if (((xb.array() + radius) < g.lo.array()).any() || ((xb.array() - radius) > g.hi.array()).any()) continue;
+      const std::size_t before = tris[c].size();
+      triangles_within(g.mesh, g.index, xb, radius, tris[c], scratch);
+      count[i] = static_cast<std::uint32_t>(tris[c].size() - before);
+    }
+  });
+  bm.start.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) bm.start[i + 1] = bm.start[i] + count[i];
+  bm.tris.clear();
+  bm.tris.reserve(bm.start[n]);
+  for (const auto& t : tris) bm.tris.insert(bm.tris.end(), t.begin(), t.end());
+}
+
+// Brings the broad phase up to date for this pass (see MeshBroadPhase).
+void refresh_broad_phase(const Model& model, State& s, const std::vector<Pose>& poses, int threads) {
+  MeshBroadPhase& bp = s.mesh_walls.broad;
+  const std::size_t n = s.size(), nmesh = model.meshes.size(), nm = model.materials.size();
+  bool valid = bp.nl_builds == s.nl.builds && bp.x_ref.size() == n && bp.meshes.size() == nmesh &&
+               bp.skin == model.skin;
+  for (std::size_t q = 0; valid && q < nmesh; ++q) {
+    const MeshBroadPhase::Mesh& bm = bp.meshes[q];
+    const MeshWall& mw = model.meshes[q];
+    valid = bm.geometry == mw.geometry.get() && bm.material == mw.material && bm.gap.size() == nm &&
+            bm.start.size() == n + 1;
+    for (std::size_t a = 0; valid && a < nm; ++a)
+      valid = bm.gap[a] == model.pairs[a * nm + static_cast<std::size_t>(mw.material)].interaction_gap;
+  }
+  double moved = 0.0;
+  if (valid) {
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) d2 = std::max(d2, norm2(s.x[i] - bp.x_ref[i]));
+    moved = std::sqrt(d2);
+  }
+  if (!valid || 2.0 * moved > model.skin) {
+    bp.nl_builds = s.nl.builds;
+    bp.skin = model.skin;
+    bp.x_ref = s.x;
+    bp.meshes.resize(nmesh);
+    for (std::size_t q = 0; q < nmesh; ++q) build_mesh_candidates(model, s, q, poses[q], 0.0, threads, bp.meshes[q]);
+    ++bp.full_builds;
+    return;
+  }
+  for (std::size_t q = 0; q < nmesh; ++q) {
+    MeshBroadPhase::Mesh& bm = bp.meshes[q];
+    const std::array<Vec3, 8> now = bounds_corners(model.meshes[q], poses[q]);
+    double m2 = 0.0;
+    for (std::size_t k = 0; k < 8; ++k) m2 = std::max(m2, norm2(now[k] - bm.corners[k]));
+    if (moved + bm.moved_before + std::sqrt(m2) > model.skin) {
+      build_mesh_candidates(model, s, q, poses[q], moved, threads, bm);
+      ++bp.mesh_builds;
+    }
+  }
+}
+
 // What one chunk of particles produced: new histories (keys distinct per particle, so their
 // merge order does not matter) and its share of every mesh's load.
 struct ChunkOut {
@@ -66,6 +171,10 @@ void add_mesh_wall_forces(const Model& model, State& s, int threads) {
     omegas[q] = to_vec3(poses[q].omega);
   }
 
+  // --- Broad phase: each particle's candidate triangles per mesh ---
+  refresh_broad_phase(model, s, poses, threads);
+  const MeshBroadPhase& bp = st.broad;
+
   // --- Contacts chunk by chunk: each chunk writes only its particles' f, tq and its ChunkOut ---
   const std::size_t n = x.size();
   const std::size_t nchunks = (n + kMeshChunk - 1) / kMeshChunk;
@@ -76,10 +185,11 @@ void add_mesh_wall_forces(const Model& model, State& s, int threads) {
     co.force.assign(nmesh, Vec3{});
     co.torque.assign(nmesh, Vec3{});
     std::vector<MeshContact> hits;
-    std::vector<int> scratch;
     const std::size_t i1 = std::min(n, (c + 1) * kMeshChunk);
     for (std::size_t i = c * kMeshChunk; i < i1; ++i)
       for (std::size_t q = 0; q < nmesh; ++q) {
+        const std::vector<std::uint32_t>& cand = bp.meshes[q].start;
+        if (cand[i + 1] == cand[i]) continue;  // no triangle within reach and skin
         const MeshWall& mw = meshes[q];
         const MeshGeometry& g = *mw.geometry;
         const Pose& pose = poses[q];
@@ -89,7 +199,7 @@ void add_mesh_wall_forces(const Model& model, State& s, int threads) {
         // Into the body frame; a quick reject on the mesh bounds grown by the reach.
         const Eigen::Vector3d xb = mw.motion.to_body(pose, to_eigen(x[i]));
         if (((xb.array() + reach) < g.lo.array()).any() || ((xb.array() - reach) > g.hi.array()).any()) continue;
-        sphere_mesh_contacts(g.mesh, g.topo, g.index, xb, reach, hits, scratch);
+        sphere_mesh_contacts(g.mesh, g.topo, bp.meshes[q].tris, cand[i], cand[i + 1], xb, reach, hits);
         if (hits.empty()) continue;
         const std::uint64_t key = (static_cast<std::uint64_t>(id[i]) << 16) | q;
         const auto old = old_history.find(key);

@@ -123,5 +123,14 @@ class MeshIndex {
 void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const MeshIndex& index,
                           const Eigen::Vector3d& p, double r, std::vector<MeshContact>& out,
                           std::vector<int>& scratch);
+/// The same contacts from a given list of candidate triangles (ascending ids, no repeats) that holds
+/// every triangle closer to p than r: the output is then the same, bit for bit, as the indexed query's
+/// (mesh_wall.cpp keeps such lists between rebuilds).
+void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const std::vector<int>& candidates,
+                          std::size_t first, std::size_t last, const Eigen::Vector3d& p, double r,
+                          std::vector<MeshContact>& out);
+/// Appends to `out` the triangles (ascending ids) whose closest point lies within `radius` (m) of p.
+void triangles_within(const TriangleMesh& mesh, const MeshIndex& index, const Eigen::Vector3d& p, double radius,
+                      std::vector<int>& out, std::vector<int>& scratch);
 
 }  // namespace tdk::dem

@@ -7,6 +7,7 @@
 // a new contact takes the history of the old one whose normal is closest (within 30 degrees), so a
 // sphere that rolls or slides from one triangle, edge or vertex to the next keeps its tangential
 // spring (the feature changes, the contact does not).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -48,12 +49,41 @@ struct MeshContactHistory {
   ContactAux aux;   ///< model history
 };
 
+/// The mesh pass's broad phase, a cache beside the state (never in checkpoints; an empty one is
+/// rebuilt at the next pass). Per mesh, per particle: the triangles within the contact reach plus
+/// the skin (Model::skin) of the particle at the last build, in the body frame. A triangle the
+/// particle can touch now is in its list while the particles' largest displacement since that build
+/// plus the mesh's (the largest over the corners of its body-frame bounds: the displacement of a
+/// rigid motion is affine, so its length is largest at a corner) stays within the skin; the narrow
+/// phase then sees the same triangles in the same order as an indexed query, bit for bit.
+/// A mesh is rebuilt alone when it moved; all are when the particles moved half a skin from the
+/// reference positions, when the neighbour list re-sorted the particles, or when the model's meshes,
+/// their materials, gaps or the skin changed.
+struct MeshBroadPhase {
+  struct Mesh {
+    const MeshGeometry* geometry = nullptr;  ///< the mesh the lists were built for
+    int material = -1;                       ///< its material then
+    std::vector<double> gap;                 ///< interaction gap per particle material then (m)
+    std::array<Vec3, 8> corners{};           ///< world corners of the body-frame bounds then (m)
+    double moved_before = 0.0;               ///< particles' largest displacement from x_ref then (m)
+    std::vector<std::uint32_t> start;        ///< n + 1 offsets: particle i's triangles are
+    std::vector<int> tris;                   ///<   tris[start[i] .. start[i + 1]), ascending
+  };
+  long nl_builds = -1;      ///< the neighbour-list build whose particle order the lists follow
+  double skin = -1.0;       ///< Model::skin at the build (m)
+  std::vector<Vec3> x_ref;  ///< particle positions at the last full build (m)
+  std::vector<Mesh> meshes;
+  long full_builds = 0;     ///< full rebuilds so far
+  long mesh_builds = 0;     ///< rebuilds of single meshes so far
+};
+
 /// The mutable part: histories and the load on each mesh at the last force pass.
 struct MeshWallState {
   std::unordered_map<std::uint64_t, std::vector<MeshContactHistory>> history;  ///< key: id << 16 | mesh
   std::vector<Vec3> force;   ///< N, on each mesh
   std::vector<Vec3> torque;  ///< N m, about the mesh's moving pivot
   long contacts = 0;         ///< particle–mesh contacts at the last pass
+  MeshBroadPhase broad;      ///< candidate triangles per particle and mesh (a cache)
 };
 
 /// Particles per chunk of the mesh pass (a constant, never the thread count: it fixes the order in
