@@ -1,5 +1,6 @@
 // dem-walls: moving meshes and plane walls in the engine. Mesh contact history in checkpoints
-// (a continued run is bit-identical), the mesh pass at 1 and 2 threads (bit-identical), a JKR neck
+// (a continued run is bit-identical), the mesh pass at 1 and 2 threads (bit-identical), its broad
+// phase against a full search at every step (bit-identical), a JKR neck
 // to a mesh triangle releasing where it does off a plane, turning plane walls (same as a turning
 // flat mesh; torque about the documented pivot; the neighbour list catches a wall that sweeps).
 #include <gtest/gtest.h>
@@ -143,6 +144,67 @@ TEST(MeshPass, IsBitIdenticalAtOneAndTwoThreads) {
     EXPECT_EQ((&a.mesh_walls.force[0].x)[k], (&b.mesh_walls.force[0].x)[k]);
     EXPECT_EQ((&a.mesh_walls.torque[0].x)[k], (&b.mesh_walls.torque[0].x)[k]);
   }
+}
+
+namespace {
+// A vertical blade (two triangles in x = x0, y in [-a, a], z in [0, h]).
+TriangleMesh blade_mesh(double x0, double a, double h) {
+  TriangleMesh m;
+  m.name = "blade";
+  m.vertices = {{x0, -a, 0}, {x0, a, 0}, {x0, a, h}, {x0, -a, h}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return m;
+}
+}  // namespace
+
+TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
+  // 289 spheres on a floor, a blade sweeping through them at 3 m/s (a skin in about 33 steps): the
+  // broad phase's lists against the same run with the lists dropped before every step (a full
+  // search each step, what the pass did before it had a broad phase). Bit for bit.
+  PairParams p;
+  p.restitution = 0.4;
+  p.friction = 0.5;
+  Model m = one_material(p, 2e-6);
+  m.meshes = {make_mesh_wall("floor", floor_mesh(0.019), PrescribedMotion{}, 0),
+              make_mesh_wall("blade", blade_mesh(-0.018, 0.019, 3 * kR),
+                             PrescribedMotion::programme({{1.0, Eigen::Vector3d(3.0, 0, 0), Eigen::Vector3d::Zero()}},
+                                                         Eigen::Vector3d::Zero()),
+                             0)};
+  const std::vector<ParticleInit> ps = resting_layer(17, 1.9 * kR);
+  const long n = 2000;  // 12 mm of sweep, through the first half of the layer
+  State a = make_state(m, ps), b = make_state(m, ps), c = make_state(m, ps);
+  ASSERT_TRUE(advance(m, a, n));
+  for (long k = 0; k < n; ++k) {
+    b.mesh_walls.broad = MeshBroadPhase{};
+    ASSERT_TRUE(advance(m, b, 1));
+  }
+  EXPECT_GT(a.mesh_walls.contacts, 250);
+  EXPECT_EQ(a.mesh_walls.contacts, b.mesh_walls.contacts);
+  EXPECT_EQ(state_hash(a), state_hash(b));
+  for (std::size_t q = 0; q < 2; ++q)
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ((&a.mesh_walls.force[q].x)[k], (&b.mesh_walls.force[q].x)[k]) << q;
+      EXPECT_EQ((&a.mesh_walls.torque[q].x)[k], (&b.mesh_walls.torque[q].x)[k]) << q;
+    }
+  // It did prune: the blade was rebuilt alone about every 33 steps, everything at the neighbour
+  // list's rebuilds; far fewer searches than steps.
+  const MeshBroadPhase& bp = a.mesh_walls.broad;
+  EXPECT_GT(bp.mesh_builds, n / 60);
+  EXPECT_LT(bp.full_builds + bp.mesh_builds, n / 10);
+  // The test can fail: lists that never learn the blade moved (its corners taken as they are now at
+  // every step) lose the contacts it sweeps into.
+  for (long k = 0; k < n; ++k) {
+    if (!c.mesh_walls.broad.meshes.empty()) {
+      const Pose pose = m.meshes[1].motion.at(static_cast<double>(c.step + 1) * m.dt);
+      for (int j = 0; j < 8; ++j) {
+        const MeshGeometry& g = *m.meshes[1].geometry;
+        const Eigen::Vector3d bc{(j & 1) ? g.hi.x() : g.lo.x(), (j & 2) ? g.hi.y() : g.lo.y(), (j & 4) ? g.hi.z() : g.lo.z()};
+        c.mesh_walls.broad.meshes[1].corners[static_cast<std::size_t>(j)] = to_vec3(m.meshes[1].motion.to_world(pose, bc));
+      }
+    }
+    ASSERT_TRUE(advance(m, c, 1));
+  }
+  EXPECT_NE(state_hash(c), state_hash(a));
 }
 
 namespace {
