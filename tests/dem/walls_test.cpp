@@ -158,7 +158,8 @@ TriangleMesh blade_mesh(double x0, double a, double h) {
 }  // namespace
 
 TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
-  // 289 spheres on a floor, a blade sweeping through them at 3 m/s (a skin in about 33 steps): the
+  // 289 spheres at rest on a floor, a blade coming at 0.2 m/s (a skin in 500 steps) that reaches them
+  // after 3,000 steps and pushes into the first row: the
   // broad phase's lists against the same run with the lists dropped before every step (a full
   // search each step, what the pass did before it had a broad phase). Bit for bit.
   PairParams p;
@@ -166,14 +167,19 @@ TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
   p.friction = 0.5;
   Model m = one_material(p, 2e-6);
   m.meshes = {make_mesh_wall("floor", floor_mesh(0.019), PrescribedMotion{}, 0),
-              make_mesh_wall("blade", blade_mesh(-0.018, 0.019, 3 * kR),
-                             PrescribedMotion::programme({{1.0, Eigen::Vector3d(3.0, 0, 0), Eigen::Vector3d::Zero()}},
+              make_mesh_wall("blade", blade_mesh(-0.0182, 0.019, 3 * kR),
+                             PrescribedMotion::programme({{1.0, Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d::Zero()}},
                                                          Eigen::Vector3d::Zero()),
                              0)};
-  const std::vector<ParticleInit> ps = resting_layer(17, 1.9 * kR);
-  const long n = 2000;  // 12 mm of sweep, through the first half of the layer
+  std::vector<ParticleInit> ps = resting_layer(17, 2.0 * kR);  // side by side, edges at +-17 mm
+  for (auto& q : ps) q.v = q.w = Vec3{};  // at rest: the blade is what moves
+  const long n = 4000;  // 1.6 mm: 1.2 mm to the first row, then 0.4 mm into it
   State a = make_state(m, ps), b = make_state(m, ps), c = make_state(m, ps);
-  ASSERT_TRUE(advance(m, a, n));
+  double blade_max = 0.0;
+  for (long k = 0; k < n; ++k) {
+    ASSERT_TRUE(advance(m, a, 1));
+    blade_max = std::max(blade_max, norm(a.mesh_walls.force[1]));
+  }
   for (long k = 0; k < n; ++k) {
     b.mesh_walls.broad = MeshBroadPhase{};
     ASSERT_TRUE(advance(m, b, 1));
@@ -181,16 +187,18 @@ TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
   EXPECT_GT(a.mesh_walls.contacts, 250);
   EXPECT_EQ(a.mesh_walls.contacts, b.mesh_walls.contacts);
   EXPECT_EQ(state_hash(a), state_hash(b));
+  EXPECT_EQ(a.nl.builds, b.nl.builds);
   for (std::size_t q = 0; q < 2; ++q)
     for (int k = 0; k < 3; ++k) {
       EXPECT_EQ((&a.mesh_walls.force[q].x)[k], (&b.mesh_walls.force[q].x)[k]) << q;
       EXPECT_EQ((&a.mesh_walls.torque[q].x)[k], (&b.mesh_walls.torque[q].x)[k]) << q;
     }
-  // It did prune: the blade was rebuilt alone about every 33 steps, everything at the neighbour
+  // It did prune: the blade was rebuilt alone every few hundred steps, everything at the neighbour
   // list's rebuilds; far fewer searches than steps.
   const MeshBroadPhase& bp = a.mesh_walls.broad;
-  EXPECT_GT(bp.mesh_builds, n / 60);
-  EXPECT_LT(bp.full_builds + bp.mesh_builds, n / 10);
+  EXPECT_GE(bp.mesh_builds, 5);
+  EXPECT_LT(bp.full_builds + bp.mesh_builds, n / 20);
+  EXPECT_GT(blade_max, 0.0) << "the blade never touched the bed";
   // The test can fail: lists that never learn the blade moved (its corners taken as they are now at
   // every step) lose the contacts it sweeps into.
   for (long k = 0; k < n; ++k) {
@@ -198,7 +206,8 @@ TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
       const Pose pose = m.meshes[1].motion.at(static_cast<double>(c.step + 1) * m.dt);
       for (int j = 0; j < 8; ++j) {
         const MeshGeometry& g = *m.meshes[1].geometry;
-        const Eigen::Vector3d bc{(j & 1) ? g.hi.x() : g.lo.x(), (j & 2) ? g.hi.y() : g.lo.y(), (j & 4) ? g.hi.z() : g.lo.z()};
+        const Eigen::Vector3d bc{(j & 1) ? g.hi.x() : g.lo.x(), (j & 2) ? g.hi.y() : g.lo.y(),
+                                 (j & 4) ? g.hi.z() : g.lo.z()};
         c.mesh_walls.broad.meshes[1].corners[static_cast<std::size_t>(j)] = to_vec3(m.meshes[1].motion.to_world(pose, bc));
       }
     }
