@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <numbers>
 
 #include "capabilities.hpp"
 #include "tdk/core/error.hpp"
@@ -158,15 +159,45 @@ VerbResult pot_extract(VerbContext& ctx) {
     r.text += "  warning: " + w + "\n";
     r.json["warnings"].push_back(w);
   }
+  const std::string forces = pot::force_figure(e).svg();
+  const Table stages = pot::stage_table(p.stages, e.stages);
   ctx.out.csv("forces.csv", pot::force_table(e));
-  ctx.out.svg("forces.svg", pot::force_figure(e).svg());
-  ctx.out.csv("stages.csv", pot::stage_table(p.stages, e.stages));
-  if (kept.count("start"))
-    ctx.out.svg("section_before.svg",
-                pot::section_figure(spec, kept["start"], "The pot before the needles (section y = 0)").svg());
-  if (kept.count("lift"))
-    ctx.out.svg("section_after.svg",
-                pot::section_figure(spec, kept["lift"], "The pot lifted out (section y = 0)").svg());
+  ctx.out.svg("forces.svg", forces);
+  ctx.out.csv("stages.csv", stages);
+  // The report section: the headline measures, the force on the needles, the pot before and after.
+  const pot::Measures& m = e.after_extraction;
+  r.section = report::Section("pot_extract", "One extraction of the pot");
+  r.section.paragraph(fmt::format(
+      "{} substrate spheres and {} root spheres ({} bonds) in a {:g}/{:g}/{:g} mm cell; four needles at α {:g}°, "
+      "β {:g}°, d3 {:g} mm, {:g} mm deep.",
+      p.substrate, p.root_spheres, p.bonds, spec.cell.top * 1e3, spec.cell.bottom * 1e3,
+      spec.cell.depth * 1e3, spec.needle.included_angle * 180.0 / std::numbers::pi,
+      spec.needle.entry_angle * 180.0 / std::numbers::pi, spec.needle.spacing * 1e3,
+      pot::insertion_depth(spec.needle, spec.cell, p.surface) * 1e3));
+  r.section.headline({
+      {"mass retained after the lift", fmt::format("{:.1f} % ({} the paper's ≥ {:g} % rule)",
+                                                   100.0 * m.retained_fraction, m.success ? "meets" : "fails",
+                                                   100.0 * spec.success_fraction)},
+      {"upper / lateral deformation (§3.3)", fmt::format("{:.2f} / {:.2f} mm", m.edges.upper * 1e3,
+                                                          m.edges.lateral * 1e3)},
+      {"the same against the start", fmt::format("{:.2f} / {:.2f} mm", m.edges_from_start.upper * 1e3,
+                                                 m.edges_from_start.lateral * 1e3)},
+      {"peak pull on the needles", fmt::format("{:.3g} N", e.forces.peak_total_pull)},
+      {"particles left in the cell", fmt::format("{}", m.left_in_cell)},
+      {"root bonds broken", fmt::format("{}", m.bonds_broken)},
+  });
+  r.section.figure(forces, "Force on each needle against time (N, from the particles)");
+  if (kept.count("start")) {
+    const std::string svg = pot::section_figure(spec, kept["start"], "The pot before the needles (section y = 0)").svg();
+    ctx.out.svg("section_before.svg", svg);
+    r.section.figure(svg, "Before: particles within a radius of the section y = 0");
+  }
+  if (kept.count("lift")) {
+    const std::string svg = pot::section_figure(spec, kept["lift"], "The pot lifted out (section y = 0)").svg();
+    ctx.out.svg("section_after.svg", svg);
+    r.section.figure(svg, "After the lift: what the needles carry and what stays in the cell");
+  }
+  r.section.table(stages, "Stages: simulated time, steps and wall time");
   r.outcome = e.after_extraction.success ? Outcome::kOk : Outcome::kFailsRequirements;
   return r;
 }
@@ -242,6 +273,8 @@ Capability make_pot_capability() {
   c.name = "pot";
   c.help = "Root–soil pot extraction (Cui et al. 2022, §3): DEM pot with roots, needles, deformation and mass retained";
   c.report_title = "The cam end-effector paper (Cui et al. 2022), §3: the root–soil pot extraction";
+  // The demo: the small pot through every stage (a few seconds on one core).
+  c.demo = {{"extract", "seed001_pot_small.toml", "seed001_pot_small", {{"pot.output.write_frames", "false"}}}};
   c.verbs = {
       {.name = "prepare",
        .help = "Fill, settle, compact and relax a pot; save prepared.bin",
