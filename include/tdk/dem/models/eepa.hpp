@@ -70,9 +70,9 @@ struct EepaAdhesion {
   double delta_min = 0.0;
   double drop = 0.0;  ///< f0 - f_min (N), >= 0
 };
-inline EepaAdhesion eepa_adhesion(const EepaParams& p, double delta_max) {
+/// The same with dp^n (m^n) already at hand (eepa_normal has it): the same bits, two pow calls fewer.
+inline EepaAdhesion eepa_adhesion(const EepaParams& p, double delta_max, double dpn) {
   EepaAdhesion out;
-  const double dpn = std::pow(eepa_plastic_overlap(p, delta_max), p.n);
   const double a = std::sqrt(p.r_eff * delta_max);
   out.drop = std::min(1.5 * std::numbers::pi * p.surface_energy * a, 0.5 * p.k2() * dpn);
   if (out.drop <= 0.0) return out;
@@ -80,13 +80,20 @@ inline EepaAdhesion eepa_adhesion(const EepaParams& p, double delta_max) {
   out.kadh = out.drop / std::pow(out.delta_min, p.chi);
   return out;
 }
+inline EepaAdhesion eepa_adhesion(const EepaParams& p, double delta_max) {
+  return eepa_adhesion(p, delta_max, std::pow(eepa_plastic_overlap(p, delta_max), p.n));
+}
 
 /// EEPA normal force for overlap delta > 0 (m), approach rate delta_dot (m/s), effective mass m_eff
 /// (kg); updates the history. For delta <= 0 the contact is over: zero force, history reset.
-inline NormalForce eepa_normal(const EepaParams& p, EepaState& s, double delta, double delta_dot, double m_eff) {
+/// `adhesion`, when given, receives the adhesive branch of the updated history (eepa_adhesion of
+/// s.delta_max; zero when the contact is over), so a caller needs no second evaluation.
+inline NormalForce eepa_normal(const EepaParams& p, EepaState& s, double delta, double delta_dot, double m_eff,
+                               EepaAdhesion* adhesion = nullptr) {
   NormalForce out;
   if (delta <= 0.0) {
     s.delta_max = 0.0;
+    if (adhesion) *adhesion = EepaAdhesion{};
     return out;
   }
   s.delta_max = std::max(s.delta_max, delta);
@@ -99,9 +106,10 @@ inline NormalForce eepa_normal(const EepaParams& p, EepaState& s, double delta, 
   const double f_unload = k2 * (dn - dpn);
   double f = std::min(f_load, f_unload);
   double k_branch = (f_load <= f_unload) ? p.k1 : k2;
-  const EepaAdhesion adh = eepa_adhesion(p, s.delta_max);
+  const EepaAdhesion adh = eepa_adhesion(p, s.delta_max, dpn);
+  if (adhesion) *adhesion = adh;
   if (adh.kadh > 0.0) {
-    const double f_adh = -adh.kadh * std::pow(delta, p.chi);
+    const double f_adh = -adh.kadh * (p.chi == p.n ? dn : std::pow(delta, p.chi));  // one pow when chi = n
     if (f_adh >= f) {
       f = f_adh;
       k_branch = k2;  // the dashpot keeps the material's unloading stiffness on the adhesive branch

@@ -125,14 +125,15 @@ struct EepaNormal {
   static NormalOut eval(const PairParams& p, const NormalIn& in, double* aux) {
     const models::EepaParams q = params(p, in.r_eff);
     models::EepaState st{aux ? aux[0] : 0.0};
-    const models::NormalForce f = models::eepa_normal(q, st, in.delta, in.delta_dot, in.m_eff);
+    models::EepaAdhesion adh;
+    const models::NormalForce f = models::eepa_normal(q, st, in.delta, in.delta_dot, in.m_eff, &adh);
     if (aux) aux[0] = st.delta_max;
     NormalOut o;
     o.fn = f.fn;
     o.fn_elastic = f.fn_elastic;
     o.kt = models::eepa_tangential_stiffness(q, p.g_star, in.delta);
     o.ct = models::dashpot(p.damp_coef, o.kt, in.m_eff);
-    const double f_min = q.f0 - models::eepa_adhesion(q, st.delta_max).drop;
+    const double f_min = q.f0 - adh.drop;  // the adhesion of the updated history, as eepa_normal found it
     o.mu_load = std::max(0.0, f.fn - f_min);
     o.kn = f.stiffness;
     return o;
