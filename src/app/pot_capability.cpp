@@ -273,7 +273,7 @@ Capability make_pot_capability() {
   c.name = "pot";
   c.help = "Root–soil pot extraction (Cui et al. 2022, §3): DEM pot with roots, needles, deformation and mass retained";
   c.report_title = "The cam end-effector paper (Cui et al. 2022), §3: the root–soil pot extraction";
-  // The demo: the small pot through every stage (a few seconds on one core).
+  // The demo: the small pot through every stage (a few seconds on one core; --quick: no frames).
   c.demo = {{"extract", "seed001_pot_small.toml", "seed001_pot_small", {{"pot.output.write_frames", "false"}}}};
   c.verbs = {
       {.name = "prepare",
