@@ -170,25 +170,25 @@ VerbResult pot_extract(VerbContext& ctx) {
   r.section.paragraph(fmt::format(
       "{} substrate spheres and {} root spheres ({} bonds) in a {:g}/{:g}/{:g} mm cell; four needles at α {:g}°, "
       "β {:g}°, d3 {:g} mm, {:g} mm deep.",
-      p.substrate, p.root_spheres, p.bonds, spec.cell.top * 1e3, spec.cell.bottom * 1e3,
-      spec.cell.depth * 1e3, spec.needle.included_angle * 180.0 / std::numbers::pi,
-      spec.needle.entry_angle * 180.0 / std::numbers::pi, spec.needle.spacing * 1e3,
-      pot::insertion_depth(spec.needle, spec.cell, p.surface) * 1e3));
+      p.substrate, p.root_spheres, p.bonds, spec.cell.top * 1e3, spec.cell.bottom * 1e3, spec.cell.depth * 1e3,
+      spec.needle.included_angle * 180.0 / std::numbers::pi, spec.needle.entry_angle * 180.0 / std::numbers::pi,
+      spec.needle.spacing * 1e3, pot::insertion_depth(spec.needle, spec.cell, p.surface) * 1e3));
   r.section.headline({
-      {"mass retained after the lift", fmt::format("{:.1f} % ({} the paper's ≥ {:g} % rule)",
-                                                   100.0 * m.retained_fraction, m.success ? "meets" : "fails",
-                                                   100.0 * spec.success_fraction)},
-      {"upper / lateral deformation (§3.3)", fmt::format("{:.2f} / {:.2f} mm", m.edges.upper * 1e3,
-                                                          m.edges.lateral * 1e3)},
-      {"the same against the start", fmt::format("{:.2f} / {:.2f} mm", m.edges_from_start.upper * 1e3,
-                                                 m.edges_from_start.lateral * 1e3)},
+      {"mass retained after the lift",
+       fmt::format("{:.1f} % ({} the paper's ≥ {:g} % rule)", 100.0 * m.retained_fraction,
+                   m.success ? "meets" : "fails", 100.0 * spec.success_fraction)},
+      {"upper / lateral deformation (§3.3)",
+       fmt::format("{:.2f} / {:.2f} mm", m.edges.upper * 1e3, m.edges.lateral * 1e3)},
+      {"the same against the start",
+       fmt::format("{:.2f} / {:.2f} mm", m.edges_from_start.upper * 1e3, m.edges_from_start.lateral * 1e3)},
       {"peak pull on the needles", fmt::format("{:.3g} N", e.forces.peak_total_pull)},
       {"particles left in the cell", fmt::format("{}", m.left_in_cell)},
       {"root bonds broken", fmt::format("{}", m.bonds_broken)},
   });
   r.section.figure(forces, "Force on each needle against time (N, from the particles)");
   if (kept.count("start")) {
-    const std::string svg = pot::section_figure(spec, kept["start"], "The pot before the needles (section y = 0)").svg();
+    const std::string svg =
+        pot::section_figure(spec, kept["start"], "The pot before the needles (section y = 0)").svg();
     ctx.out.svg("section_before.svg", svg);
     r.section.figure(svg, "Before: particles within a radius of the section y = 0");
   }

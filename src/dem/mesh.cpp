@@ -297,7 +297,8 @@ void triangles_within(const TriangleMesh& mesh, const MeshIndex& index, const Ve
   index.candidates(p, radius, scratch);  // ascending, unique
   for (const int t : scratch) {
     const auto& tri = mesh.triangles[t];
-    const ClosestPoint cp = closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+    const ClosestPoint cp =
+        closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
     if ((p - cp.point).squaredNorm() <= radius * radius) out.push_back(t);
   }
 }
@@ -312,7 +313,8 @@ void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, co
   for (std::size_t k = first; k < last; ++k) {
     const int t = candidates[k];
     const auto& tri = mesh.triangles[t];
-    const ClosestPoint cp = closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
+    const ClosestPoint cp =
+        closest_point_on_triangle(p, mesh.vertices[tri[0]], mesh.vertices[tri[1]], mesh.vertices[tri[2]]);
     const Vector3d d = p - cp.point;
     const double dist2 = d.squaredNorm();
     if (dist2 >= r * r) continue;

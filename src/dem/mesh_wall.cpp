@@ -34,7 +34,8 @@ std::array<Vec3, 8> bounds_corners(const MeshWall& mw, const Pose& pose) {
   const MeshGeometry& g = *mw.geometry;
   std::array<Vec3, 8> c;
   for (int k = 0; k < 8; ++k) {
-    const Eigen::Vector3d b{(k & 1) ? g.hi.x() : g.lo.x(), (k & 2) ? g.hi.y() : g.lo.y(), (k & 4) ? g.hi.z() : g.lo.z()};
+    const Eigen::Vector3d b{(k & 1) ? g.hi.x() : g.lo.x(), (k & 2) ? g.hi.y() : g.lo.y(),
+                            (k & 4) ? g.hi.z() : g.lo.z()};
     c[static_cast<std::size_t>(k)] = to_vec3(mw.motion.to_world(pose, b));
   }
   return c;
@@ -98,8 +99,8 @@ void build_mesh_candidates(const Model& model, const State& s, std::size_t q, co
 void refresh_broad_phase(const Model& model, State& s, const std::vector<Pose>& poses, int threads) {
   MeshBroadPhase& bp = s.mesh_walls.broad;
   const std::size_t n = s.size(), nmesh = model.meshes.size(), nm = model.materials.size();
-  bool valid = bp.nl_builds == s.nl.builds && bp.x_ref.size() == n && bp.meshes.size() == nmesh &&
-               bp.skin == model.skin;
+  bool valid =
+      bp.nl_builds == s.nl.builds && bp.x_ref.size() == n && bp.meshes.size() == nmesh && bp.skin == model.skin;
   for (std::size_t q = 0; valid && q < nmesh; ++q) {
     const MeshBroadPhase::Mesh& bm = bp.meshes[q];
     const MeshWall& mw = model.meshes[q];

@@ -208,7 +208,8 @@ TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
         const MeshGeometry& g = *m.meshes[1].geometry;
         const Eigen::Vector3d bc{(j & 1) ? g.hi.x() : g.lo.x(), (j & 2) ? g.hi.y() : g.lo.y(),
                                  (j & 4) ? g.hi.z() : g.lo.z()};
-        c.mesh_walls.broad.meshes[1].corners[static_cast<std::size_t>(j)] = to_vec3(m.meshes[1].motion.to_world(pose, bc));
+        c.mesh_walls.broad.meshes[1].corners[static_cast<std::size_t>(j)] =
+            to_vec3(m.meshes[1].motion.to_world(pose, bc));
       }
     }
     ASSERT_TRUE(advance(m, c, 1));

@@ -73,8 +73,8 @@ struct MeshBroadPhase {
   double skin = -1.0;       ///< Model::skin at the build (m)
   std::vector<Vec3> x_ref;  ///< particle positions at the last full build (m)
   std::vector<Mesh> meshes;
-  long full_builds = 0;     ///< full rebuilds so far
-  long mesh_builds = 0;     ///< rebuilds of single meshes so far
+  long full_builds = 0;  ///< full rebuilds so far
+  long mesh_builds = 0;  ///< rebuilds of single meshes so far
 };
 
 /// The mutable part: histories and the load on each mesh at the last force pass.
