@@ -2,8 +2,10 @@
 // plan is Table 4's and the L9 Table 5's; the report reads trends from run summaries.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -58,12 +60,21 @@ TEST(PotCli, ExtractWritesFramesForcesSectionsAndSummary) {
   std::string header;
   std::getline(std::ifstream(dir / "out" / "forces.csv") >> std::ws, header);
   EXPECT_NE(header.find("needle_1_fz_N"), std::string::npos) << header;
-  // A second extraction branches from the prepared pot: the same pot, the same result.
-  const auto r2 = test::run_tdk("pot extract " + study.string() + " -q --prepared " +
+  // A second extraction branches from the prepared pot: the same pot, the same result. With --report
+  // its report section shows the summary's retained mass and peak pull.
+  const auto r2 = test::run_tdk("pot extract " + study.string() + " -q --report --prepared " +
                                 (dir / "out" / "prepared.bin").string() + " -o " + (dir / "out2").string());
   ASSERT_TRUE(r2.rc == 0 || r2.rc == 3) << r2.err;
   const auto j2 = nlohmann::json::parse(std::ifstream(dir / "out2" / "summary.json"));
   EXPECT_EQ(j2["state_hash"], j["state_hash"]);
+  std::stringstream html;
+  html << std::ifstream(dir / "out2" / "report.html").rdbuf();
+  char retained[64], pull[64];
+  std::snprintf(retained, sizeof retained, "%.1f %% (", j2["after_extraction"]["retained_percent"].get<double>());
+  std::snprintf(pull, sizeof pull, "%.3g N", j2["peak_total_pull_N"].get<double>());
+  EXPECT_NE(html.str().find("mass retained after the lift"), std::string::npos);
+  EXPECT_NE(html.str().find(retained), std::string::npos) << retained;
+  EXPECT_NE(html.str().find(pull), std::string::npos) << pull;
   fs::remove_all(dir);
 }
 
