@@ -25,9 +25,7 @@ const Train& train() {
     Train r;
     r.design = planetary::evaluate_design(spec.poses, spec.given->design, spec.given->fourier, spec.build).design;
     r.gears = planetary::build_gears(r.design);
-    r.teeth.cut.tooth.module = spec.gears.module;
-    r.teeth.cut.tooth.pressure_angle = spec.gears.pressure_angle;
-    r.teeth.backlash = spec.tolerance.backlash;
+    r.teeth = spec.teeth;  // the study's [teeth]: bores, keyways and plates as `tdk gear cad` makes them
     return r;
   }();
   return t;
@@ -40,16 +38,29 @@ void BM_Seed002TeethAndChecks(benchmark::State& s) {
 }
 BENCHMARK(BM_Seed002TeethAndChecks)->Unit(benchmark::kMillisecond);
 
-// The STEP export of the whole assembly (four gears, carrier, arm), written to a temporary folder.
+// The STEP export of the assembly `tdk gear cad` writes (the gears that are solids, carrier, arm).
 void BM_Seed002StepExport(benchmark::State& s) {
   const Train& t = train();
   const auto tt = planetary::train_teeth(t.gears, t.teeth);
   const auto dir = std::filesystem::temp_directory_path() / "tdk_bench_gears";
   std::filesystem::create_directories(dir);
-  const auto parts = planetary::train_parts(tt, t.design, t.teeth);
+  std::vector<std::string> notes;  // gear 3 crosses itself and is left out, as `tdk gear cad` does
+  const auto parts = planetary::solid_parts(tt, t.design, t.teeth, notes);
   for (auto _ : s) io::write_step(dir / "train.step", parts);
 }
 BENCHMARK(BM_Seed002StepExport)->Unit(benchmark::kMillisecond);
+
+// The STL of the same assembly (the outlines' polygons extruded, caps by ear clipping).
+void BM_Seed002StlExport(benchmark::State& s) {
+  const Train& t = train();
+  const auto tt = planetary::train_teeth(t.gears, t.teeth);
+  const auto dir = std::filesystem::temp_directory_path() / "tdk_bench_gears";
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> notes;  // gear 3 crosses itself and is left out, as `tdk gear cad` does
+  const auto parts = planetary::solid_parts(tt, t.design, t.teeth, notes);
+  for (auto _ : s) io::write_stl(dir / "train.stl", parts);
+}
+BENCHMARK(BM_Seed002StlExport)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "tdk/core/error.hpp"
+#include "tdk/core/polygon.hpp"
 
 #ifdef TDK_HAVE_OCCT
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -19,6 +20,7 @@
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <GeomAPI_PointsToBSpline.hxx>
 #include <TColgp_Array1OfPnt.hxx>
+#include <TColStd_Array1OfReal.hxx>
 #include <Geom_BSplineCurve.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
@@ -41,8 +43,6 @@
 #include <Interface_Static.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
-#include <ShapeFix_Face.hxx>
-#include <StlAPI_Writer.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
@@ -80,6 +80,29 @@ void commit(const std::filesystem::path& tmp, const std::filesystem::path& path)
   if (ec) throw RuntimeError(fmt::format("cannot rename {} to {}: {}", tmp.string(), path.string(), ec.message()));
 }
 
+// The part's loops, outer counter-clockwise and holes clockwise, points closer than 0.1 µm to the
+// previous one merged; refused when one crosses itself or another.
+std::vector<Loop> clean_loops(const Prism& p) {
+  if (p.outer.size() < 3 || !(p.thickness > 0))
+    throw RuntimeError(fmt::format("part '{}' has no outline or no thickness", p.name));
+  std::vector<Loop> rings;
+  auto add = [&](const Loop& l, bool ccw) {
+    Loop v;
+    for (const auto& q : l)
+      if (v.empty() || std::hypot(q[0] - v.back()[0], q[1] - v.back()[1]) > 1e-7) v.push_back(q);
+    while (v.size() > 1 && std::hypot(v[0][0] - v.back()[0], v[0][1] - v.back()[1]) <= 1e-7) v.pop_back();
+    if ((signed_area(v) > 0) != ccw) std::reverse(v.begin(), v.end());
+    rings.push_back(std::move(v));
+  };
+  add(p.outer, true);
+  for (const Loop& h : p.holes) add(h, false);
+  if (!rings_are_simple(rings))
+    throw RuntimeError(fmt::format("part '{}': its outline or a hole crosses itself or another, so it bounds no "
+                                   "solid; nothing is written for it",
+                                   p.name));
+  return rings;
+}
+
 #ifdef TDK_HAVE_OCCT
 // Open CASCADE prints transfer statistics on stdout; a library does not print.
 void quiet() {
@@ -90,16 +113,53 @@ void quiet() {
   (void)done;
 }
 
-// A closed wire in mm through the loop's points, counter-clockwise when `ccw`: the loop is cut at its
-// corners (a turn of more than 15° between segments) and each run between two corners is one edge
-// (two points: a line). A generated gear of ~2000 points becomes ~2 edges per tooth, so the solid,
-// its STEP file and its checks stay small (one planar edge per point took minutes to check).
-// Each run is a least-squares cubic B-spline within 0.5 µm of its points.
-TopoDS_Wire wire_of(const Loop& l, bool ccw) {
-  Loop v = l;
-  if ((signed_area(v) > 0) != ccw) std::reverse(v.begin(), v.end());
+// One run of a loop (mm, its ends corners) as edges of the wire: a cubic B-spline through chord-length
+// parameters within 0.5 µm of the points, accepted only when its midpoint between each two points
+// stays within a tenth of their distance of the segment joining them (a turn below 15° per point
+// bends a curve by less: a smooth run passes). A fit that swings away between sparse points (a
+// plate's long straight side between dense arcs swung metres wide: an invalid solid that meshing
+// never finished) fails, and the run is halved; runs of fewer than 4 points are straight edges.
+void add_run(BRepBuilderAPI_MakeWire& mw, const std::vector<gp_Pnt>& pts) {
+  const int n = static_cast<int>(pts.size());
+  if (n < 4) {
+    for (int q = 0; q + 1 < n; ++q) mw.Add(BRepBuilderAPI_MakeEdge(pts[q], pts[q + 1]).Edge());
+    return;
+  }
+  TColgp_Array1OfPnt ap(1, n);
+  TColStd_Array1OfReal u(1, n);
+  double s = 0.0;
+  for (int q = 0; q < n; ++q) {
+    if (q) s += pts[q].Distance(pts[q - 1]);
+    ap.SetValue(q + 1, pts[q]);
+    u.SetValue(q + 1, s);
+  }
+  constexpr double kTol = 5e-4;  // mm
+  GeomAPI_PointsToBSpline fit(ap, u, 3, 3, GeomAbs_C2, kTol);
+  bool ok = fit.IsDone();
+  if (ok) {
+    const Handle(Geom_BSplineCurve) c = fit.Curve();
+    for (int q = 0; ok && q + 1 < n; ++q) {
+      const gp_Pnt m = c->Value(0.5 * (u(q + 1) + u(q + 2)));
+      const gp_Vec ab(pts[q], pts[q + 1]), am(pts[q], m);
+      const double t = std::clamp(am.Dot(ab) / ab.SquareMagnitude(), 0.0, 1.0);
+      ok = m.Distance(pts[q].Translated(t * ab)) <= 0.1 * ab.Magnitude() + kTol;
+    }
+  }
+  if (ok) {
+    mw.Add(BRepBuilderAPI_MakeEdge(fit.Curve()).Edge());
+    return;
+  }
+  const auto half = pts.begin() + n / 2;
+  add_run(mw, std::vector<gp_Pnt>(pts.begin(), half + 1));
+  add_run(mw, std::vector<gp_Pnt>(half, pts.end()));
+}
+
+// A closed wire in mm through the loop's points (oriented as given): the loop is cut at its corners
+// (a turn of more than 15° between segments) and each run between two corners is `add_run`'s. A
+// generated gear of ~2000 points becomes ~2 edges per tooth, so the solid, its STEP file and its
+// checks stay small (one planar edge per point took minutes to check).
+TopoDS_Wire wire_of(const Loop& v) {
   const std::size_t n = v.size();
-  if (n < 3) throw RuntimeError("STEP: a loop has fewer than 3 points");
   auto turn = [&](std::size_t k) {
     const auto& a = v[(k + n - 1) % n];
     const auto& b = v[k];
@@ -127,30 +187,33 @@ TopoDS_Wire wire_of(const Loop& l, bool ccw) {
         pts.back() = g;
     }
     if (pts.size() < 2) continue;
-    if (pts.size() == 2) {
-      mw.Add(BRepBuilderAPI_MakeEdge(pts[0], pts[1]).Edge());
-      continue;
-    }
-    TColgp_Array1OfPnt ap(1, static_cast<int>(pts.size()));
-    for (std::size_t q = 0; q < pts.size(); ++q) ap.SetValue(static_cast<int>(q) + 1, pts[q]);
-    // A least-squares cubic B-spline within 0.5 µm of every point, its ends on the corners.
-    GeomAPI_PointsToBSpline fit(ap, 3, 8, GeomAbs_C2, 5e-4);
-    if (!fit.IsDone()) throw RuntimeError("STEP: a B-spline through an outline's points could not be built");
-    mw.Add(BRepBuilderAPI_MakeEdge(fit.Curve()).Edge());
+    // A segment over 4× the run's median length (a plate's straight side between the points of its
+    // round ends) is a straight edge of its own: no C² cubic follows both without swinging wide. A
+    // generated tooth flank has none (its spacing varies by less).
+    std::vector<double> len_of(pts.size() - 1);
+    for (std::size_t q = 0; q + 1 < pts.size(); ++q) len_of[q] = pts[q].Distance(pts[q + 1]);
+    std::vector<double> sorted = len_of;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    const double long_seg = 4.0 * sorted[sorted.size() / 2];
+    std::size_t from = 0;
+    for (std::size_t q = 0; q < len_of.size(); ++q)
+      if (len_of[q] > long_seg) {
+        if (q > from) add_run(mw, std::vector<gp_Pnt>(pts.begin() + from, pts.begin() + q + 1));
+        mw.Add(BRepBuilderAPI_MakeEdge(pts[q], pts[q + 1]).Edge());
+        from = q + 1;
+      }
+    if (from + 1 < pts.size()) add_run(mw, std::vector<gp_Pnt>(pts.begin() + from, pts.end()));
   }
   if (!mw.IsDone()) throw RuntimeError("STEP: the outline's edges do not make a closed wire");
   return mw.Wire();
 }
 
 TopoDS_Shape solid_of(const Prism& p) {
-  if (p.outer.size() < 3 || !(p.thickness > 0))
-    throw RuntimeError(fmt::format("STEP: part '{}' has no outline or thickness", p.name));
-  BRepBuilderAPI_MakeFace mf(wire_of(p.outer, true), true);
-  for (const Loop& h : p.holes) mf.Add(wire_of(h, false));
+  const std::vector<Loop> rings = clean_loops(p);
+  BRepBuilderAPI_MakeFace mf(wire_of(rings[0]), true);
+  for (std::size_t k = 1; k < rings.size(); ++k) mf.Add(wire_of(rings[k]));
   if (!mf.IsDone()) throw RuntimeError(fmt::format("STEP: part '{}': the outline does not make a planar face", p.name));
-  ShapeFix_Face fix(mf.Face());
-  fix.Perform();
-  const TopoDS_Face face = fix.Face();
+  const TopoDS_Face face = mf.Face();
   BRepPrimAPI_MakePrism prism(face, gp_Vec(0.0, 0.0, p.thickness * kMm));
   if (!prism.IsDone()) throw RuntimeError(fmt::format("STEP: part '{}': the extrusion failed", p.name));
   gp_Trsf rot, mov;
@@ -179,19 +242,6 @@ void write_step(const std::filesystem::path& path, const std::vector<Prism>& par
   const auto tmp = temp_of(path);
   if (w.Write(tmp.string().c_str()) != IFSelect_RetDone)
     throw RuntimeError(fmt::format("STEP: cannot write {}", path.string()));
-  commit(tmp, path);
-}
-
-void write_stl(const std::filesystem::path& path, const std::vector<Prism>& parts, double deflection) {
-  TopoDS_Compound c;
-  BRep_Builder b;
-  b.MakeCompound(c);
-  for (const Prism& p : parts) b.Add(c, solid_of(p));
-  BRepMesh_IncrementalMesh mesh(c, deflection * kMm, false, 0.5, false);
-  StlAPI_Writer w;
-  w.ASCIIMode() = false;
-  const auto tmp = temp_of(path);
-  if (!w.Write(c, tmp.string().c_str())) throw RuntimeError(fmt::format("STL: cannot write {}", path.string()));
   commit(tmp, path);
 }
 
@@ -263,13 +313,53 @@ void write_step(const std::filesystem::path&, const std::vector<Prism>&) {
 void write_step(const std::filesystem::path&, const Mesh&) {
   throw RuntimeError("STEP export needs Open CASCADE: rebuild with TDK_WITH_OCCT=ON (Debian libocct-*-dev)");
 }
-void write_stl(const std::filesystem::path&, const std::vector<Prism>&, double) {
-  throw RuntimeError("STL solids need Open CASCADE: this tdk was built without it (TDK_WITH_OCCT)");
-}
 StepReadBack read_step(const std::filesystem::path&) {
   throw RuntimeError("reading STEP needs Open CASCADE: this tdk was built without it (TDK_WITH_OCCT)");
 }
 #endif
+
+Mesh prism_mesh(const Prism& p) {
+  const std::vector<Loop> rings = clean_loops(p);
+  const std::vector<Loop> holes(rings.begin() + 1, rings.end());
+  const auto caps = triangulate(rings[0], holes);
+  Mesh m;
+  m.name = p.name;
+  // Bottom ring (z0) then top ring (z0 + thickness), turned by `rotation` and moved to (x, y).
+  const double c = std::cos(p.rotation), s = std::sin(p.rotation);
+  for (const double z : {p.z0, p.z0 + p.thickness})
+    for (const Loop& r : rings)
+      for (const auto& q : r) m.vertices.push_back({p.x + c * q[0] - s * q[1], p.y + s * q[0] + c * q[1], z});
+  const auto top = static_cast<std::uint32_t>(m.vertices.size() / 2);
+  // Sides: the outer ring runs counter-clockwise and the holes clockwise, so the material is on the
+  // left of every edge and (a, b, b', a') faces outwards.
+  std::uint32_t o = 0;
+  for (const Loop& r : rings) {
+    const auto n = static_cast<std::uint32_t>(r.size());
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const std::uint32_t a = o + k, b = o + (k + 1) % n;
+      m.triangles.push_back({a, b, b + top});
+      m.triangles.push_back({a, b + top, a + top});
+    }
+    o += n;
+  }
+  for (const auto& t : caps) {
+    m.triangles.push_back({t[0] + top, t[1] + top, t[2] + top});  // top, normal +z
+    m.triangles.push_back({t[0], t[2], t[1]});                    // bottom, normal −z
+  }
+  return m;
+}
+
+void write_stl(const std::filesystem::path& path, const std::vector<Prism>& parts) {
+  Mesh all;
+  all.name = "tdk parts";
+  for (const Prism& p : parts) {
+    const Mesh m = prism_mesh(p);
+    const auto base = static_cast<std::uint32_t>(all.vertices.size());
+    all.vertices.insert(all.vertices.end(), m.vertices.begin(), m.vertices.end());
+    for (const auto& t : m.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
+  write_stl(path, all);
+}
 
 double mesh_volume(const Mesh& m) {
   double v6 = 0.0;

@@ -295,6 +295,25 @@ std::vector<io::Prism> train_parts(const TrainTeeth& tt, const TrainDesign& d, c
   return parts;
 }
 
+std::vector<io::Prism> solid_parts(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t,
+                                   std::vector<std::string>& notes) {
+  // A gear whose outline crosses itself (a concave centrode part a rack cannot cut) is no solid: it is
+  // left out of the assembly, with a note naming the failing check, instead of writing a face that is
+  // not one (the writers refuse such a loop too).
+  std::vector<io::Prism> parts;
+  for (io::Prism& p : train_parts(tt, d, t)) {
+    bool simple = true;
+    for (const auto& c : tt.checks.checks) simple = simple && !(c.gear == p.name && c.id == "outline" && !c.pass);
+    if (simple)
+      parts.push_back(std::move(p));
+    else
+      notes.push_back(fmt::format("{} left out of train.step and train.stl: its outline crosses itself "
+                                  "(teeth.{}.outline fails)",
+                                  p.name, p.name));
+  }
+  return parts;
+}
+
 void write_teeth_files(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t, io::OutputDir& out,
                        bool cad, std::vector<std::string>& notes) {
   std::vector<P2> body[4], bore[4];
@@ -339,25 +358,15 @@ void write_teeth_files(const TrainTeeth& tt, const TrainDesign& d, const TeethSp
   a.driven_label = kNames[3];
   out.write_svg("mesh_stage2.svg", gears::mesh_animation_svg(tt.stage2, a, t.limits.interference_tolerance));
   if (!cad) return;
+  const std::vector<io::Prism> parts = solid_parts(tt, d, t, notes);
+  io::write_stl(out.dir() / "train.stl", parts);
+  notes.push_back("train.stl");
   if (!io::occt_available()) {
-    notes.push_back("STEP/STL not written: this tdk was built without Open CASCADE");
+    notes.push_back("train.step not written: this tdk was built without Open CASCADE");
     return;
   }
-  // A gear whose outline crosses itself (a concave centrode part a rack cannot cut) is no solid: it is
-  // left out of the assembly, with a note, instead of handing Open CASCADE a face that is not one.
-  std::vector<io::Prism> parts;
-  for (io::Prism& p : train_parts(tt, d, t)) {
-    bool simple = true;
-    for (const auto& c : tt.checks.checks) simple = simple && !(c.gear == p.name && c.id == "outline" && !c.pass);
-    if (simple)
-      parts.push_back(std::move(p));
-    else
-      notes.push_back(fmt::format("{} left out of train.step and train.stl: its outline crosses itself", p.name));
-  }
   io::write_step(out.dir() / "train.step", parts);
-  io::write_stl(out.dir() / "train.stl", parts, 0.01 * t.cut.tooth.module);
   notes.push_back("train.step");
-  notes.push_back("train.stl");
 }
 
 }  // namespace tdk::planetary

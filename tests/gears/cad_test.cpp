@@ -10,6 +10,7 @@
 
 #include "tdk/gears/generation.hpp"
 #include "tdk/gears/mesh.hpp"
+#include "tdk/core/error.hpp"
 #include "tdk/io/step.hpp"
 
 using namespace tdk;
@@ -61,9 +62,69 @@ TEST(GearSolids, StepReadsBackValidWithFaceWidthTimesArea) {
   io::write_stl(stl, {p});
   const io::StlCheck sc = io::check_stl(stl);
   EXPECT_TRUE(sc.watertight) << sc.open_edges << " open, " << sc.bad_edges << " bad edges";
-  EXPECT_GT(sc.triangles, t.outline.size() / 2);  // one run of the outline is one B-spline side, meshed finely
-  // The triangulation (deflection 0.01 mm) of the B-spline sides: 1e-3 relative.
-  EXPECT_NEAR(sc.volume, p.thickness * area, 1e-3 * p.thickness * area);
+  // The outline's own polygon extruded: 2 side triangles per point and n + 2h − 2 per cap (points
+  // closer than 0.1 µm merged, so at most a few fewer).
+  const std::size_t n = t.outline.size() + bore.size();
+  EXPECT_LE(sc.triangles, 4 * n);
+  EXPECT_GE(sc.triangles, 4 * n - 40);
+  // The polygon itself, in single-precision millimetres (relative rounding ~6e-8 a coordinate at
+  // 100 mm from the origin): the volume is face width × area to 1e-6.
+  EXPECT_NEAR(sc.volume, p.thickness * area, 1e-6 * p.thickness * area);
+  // In double precision, before the file: to rounding.
+  EXPECT_NEAR(io::mesh_volume(io::prism_mesh(p)), p.thickness * area, 1e-9 * p.thickness * area);
+}
+
+TEST(GearSolids, AnOutlineThatCrossesItselfIsRefusedNotWritten) {
+  // A bow tie bounds no solid: neither writer makes one, and neither leaves a file behind.
+  io::Prism p;
+  p.name = "bowtie";
+  p.outer = {{0, 0}, {0.02, 0.02}, {0.02, 0}, {0, 0.02}};
+  const fs::path stl = tmp("bowtie.stl"), step = tmp("bowtie.step");
+  EXPECT_THROW(io::write_stl(stl, {p}), RuntimeError);
+  EXPECT_FALSE(fs::exists(stl));
+  if (io::occt_available()) {
+    EXPECT_THROW(io::write_step(step, {p}), RuntimeError);
+    EXPECT_FALSE(fs::exists(step));
+  }
+}
+
+TEST(GearSolids, ALongPlateWithRoundEndsReadsBackValidWithItsArea) {
+  // A 233 mm arm, 18 mm wide, with round ends and a pivot hole: its long straight sides join dense
+  // arcs, where an unchecked B-spline fit swung metres wide (an invalid solid that never meshed).
+  io::Prism p;
+  p.name = "arm";
+  const double len = 0.233, h = 0.009, rp = 0.005;
+  for (int k = 0; k <= 24; ++k) {
+    const double a = -0.5 * std::numbers::pi + std::numbers::pi * k / 24;
+    p.outer.push_back({len + h * std::cos(a), h * std::sin(a)});
+  }
+  for (int k = 0; k <= 24; ++k) {
+    const double a = 0.5 * std::numbers::pi + std::numbers::pi * k / 24;
+    p.outer.push_back({h * std::cos(a), h * std::sin(a)});
+  }
+  io::Loop hole;
+  for (int k = 0; k < 48; ++k) hole.push_back({rp * std::cos(2 * std::numbers::pi * k / 48), rp * std::sin(2 * std::numbers::pi * k / 48)});
+  p.holes.push_back(hole);
+  p.thickness = 0.005;
+  std::vector<gears::P2> o, b;
+  for (const auto& q : p.outer) o.push_back({q[0], q[1]});
+  for (const auto& q : hole) b.push_back({q[0], q[1]});
+  const double area = gears::polygon_area(o) - gears::polygon_area(b);
+  const fs::path stl = tmp("arm.stl");
+  io::write_stl(stl, {p});
+  const io::StlCheck sc = io::check_stl(stl);
+  EXPECT_TRUE(sc.watertight);
+  EXPECT_NEAR(sc.volume, p.thickness * area, 1e-6 * p.thickness * area);  // the polygon, as above
+  if (!io::occt_available()) return;
+  const fs::path step = tmp("arm.step");
+  io::write_step(step, {p});
+  const io::StepReadBack rb = io::read_step(step);
+  EXPECT_EQ(rb.solids, 1);
+  EXPECT_TRUE(rb.valid);
+  // The B-splines follow the arcs past the polygon's chords: the round ends gain 0.66 mm² and the
+  // hole 0.22 mm² (circle minus inscribed polygon), +1.0e-4 of the 4370 mm²; the bound is 0.1 %.
+  EXPECT_NEAR(rb.volume, p.thickness * area, 1e-3 * p.thickness * area);
+  EXPECT_GT(rb.volume, p.thickness * area);
 }
 
 TEST(GearSolids, StlCheckerFindsAHole) {

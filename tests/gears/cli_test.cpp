@@ -1,36 +1,23 @@
 // `tdk gear` end to end: the DXF read by ezdxf (zero audit errors, one closed outline per gear layer),
 // STEP/STL written and read back, bad input caught with nothing written.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
 #include "tdk/io/step.hpp"
 
 namespace fs = std::filesystem;
+using tdk::test::CliRun;
+using tdk::test::run_program;
+using tdk::test::run_tdk;
 
 namespace {
-struct CliRun {
-  int rc = -1;
-  std::string out;
-};
-CliRun run(const std::string& cmd_tail, bool cli = true) {
-  CliRun r;
-  const std::string cmd = (cli ? std::string(TDK_CLI_PATH) + " " : std::string()) + cmd_tail + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.out += buf.data();
-  const int st = pclose(p);
-  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
 fs::path tmp(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("tdk_gear_cli_" + std::to_string(::getpid())) / name;
   fs::remove_all(d);
@@ -43,19 +30,16 @@ const std::string kCoarse = " --set buildable.final_samples=720";
 
 // `gear cad` on the seed-002 design. A gear whose outline crosses itself (gear 3: its concave centrode
 // parts cannot be cut by a rack, see docs/gears.md) is left out of the solids with a note, so the
-// assembly holds only valid solids. Disabled in the suite: it still runs for over 5 minutes on the
-// 2-core machine; train.step is written, and the time goes into the STL (Open CASCADE's BRepMesh
-// triangulating the B-spline outlines at a chordal deflection of 0.01 module). Run it by hand with
-// --gtest_also_run_disabled_tests; the STEP/STL read-back is tested on simple outlines in tests/gears
-// and tests/io.
-TEST(GearCli, DISABLED_CadWritesADxfEzdxfAuditsCleanAndSolidsThatReadBack) {
+// assembly holds only valid solids. About 5 s on the 2-core machine, most of it the read-back's
+// 1 µm triangulation of the B-spline solids (the STL is the outline's polygon extruded).
+TEST(GearCli, CadWritesADxfEzdxfAuditsCleanAndSolidsThatReadBack) {
   const fs::path out = tmp("cad");
-  const CliRun r = run("gear cad " + kDesign + kCoarse + " -q -o " + out.string());
-  ASSERT_TRUE(r.rc == 0 || r.rc == 3) << r.out;
-  ASSERT_TRUE(fs::exists(out / "gear_outlines.dxf")) << r.out;
+  const CliRun r = run_tdk("gear cad " + kDesign + kCoarse + " -q -o " + out.string());
+  ASSERT_TRUE(r.rc == 0 || r.rc == 3) << r.out << r.err;
+  ASSERT_TRUE(fs::exists(out / "gear_outlines.dxf")) << r.err;
   EXPECT_TRUE(fs::exists(out / "mesh_stage1.svg"));
   EXPECT_TRUE(fs::exists(out / "teeth_planet4.csv"));
-  if (run("/usr/bin/python3 -c 'import ezdxf'", false).rc == 0) {
+  if (run_program("/usr/bin/python3", {"-c", "import ezdxf"}).rc == 0) {
     const std::string py =
         "import ezdxf, sys\n"
         "doc = ezdxf.readfile(sys.argv[1])\n"
@@ -66,9 +50,8 @@ TEST(GearCli, DISABLED_CadWritesADxfEzdxfAuditsCleanAndSolidsThatReadBack) {
         "print(len(a.errors), sorted(layers), [len(v) for k, v in sorted(layers.items())], all(all(v) for v in "
         "layers.values()))\n";
     std::ofstream(out / "audit.py") << py;
-    const CliRun a =
-        run("/usr/bin/python3 " + (out / "audit.py").string() + " " + (out / "gear_outlines.dxf").string(), false);
-    ASSERT_EQ(a.rc, 0) << a.out;
+    const CliRun a = run_program("/usr/bin/python3", {(out / "audit.py").string(), (out / "gear_outlines.dxf").string()});
+    ASSERT_EQ(a.rc, 0) << a.out << a.err;
     // Zero audit errors; four gear layers; per layer the outline and the bore loop, both closed.
     EXPECT_EQ(a.out, "0 ['GEAR2', 'GEAR3', 'PLANET4', 'SUN1'] [2, 2, 2, 2] True\n");
   }
@@ -81,9 +64,14 @@ TEST(GearCli, DISABLED_CadWritesADxfEzdxfAuditsCleanAndSolidsThatReadBack) {
     const auto rb = tdk::io::read_step(out / "train.step");
     EXPECT_EQ(rb.solids, 6 - crossing);  // four gears, carrier, arm; a self-crossing gear left out
     EXPECT_TRUE(rb.valid);
-    EXPECT_TRUE(tdk::io::check_stl(out / "train.stl").watertight);
+    ASSERT_EQ(rb.solid_volumes.size(), 6u - crossing);
+    // The STL is the same parts, its volume the sum of face width × outline area of each; the STEP's
+    // B-splines follow the curves between the polygon's points, within the 0.1 %.
+    const auto stl = tdk::io::check_stl(out / "train.stl");
+    EXPECT_TRUE(stl.watertight) << stl.open_edges << " open, " << stl.bad_edges << " bad edges";
+    EXPECT_NEAR(rb.volume, stl.volume, 1e-3 * stl.volume);
     if (crossing > 0) {
-      EXPECT_NE(r.out.find("left out of train.step"), std::string::npos) << r.out;
+      EXPECT_NE((r.out + r.err).find("left out of train.step"), std::string::npos) << r.out << r.err;
     }
   }
 }
@@ -92,9 +80,9 @@ TEST(GearCli, AStudyWithoutADesignIsAnInputErrorAndWritesNothing) {
   const fs::path out = tmp("bad");
   const fs::path study = out.parent_path() / "nodesign.toml";
   std::ofstream(study) << "[teeth]\ncutter = \"rack\"\nface_width_mm = -3\n";
-  const CliRun r = run("gear check " + study.string() + " -o " + out.string());
-  EXPECT_EQ(r.rc, 2) << r.out;
-  EXPECT_NE(r.out.find("face_width_mm"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("design"), std::string::npos) << r.out;
+  const CliRun r = run_tdk("gear check " + study.string() + " -o " + out.string());
+  EXPECT_EQ(r.rc, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("face_width_mm"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("design"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }

@@ -44,11 +44,21 @@ void write_stl(const std::filesystem::path& path, const Mesh& m);
 /// True when tdk was built with Open CASCADE.
 bool occt_available();
 
-/// Writes the parts as one STEP AP214 file (an assembly of named solids). Throws tdk::RuntimeError
-/// without Open CASCADE or when a solid cannot be built.
+/// Writes the parts as one STEP AP214 file (an assembly of named solids). Each loop is cut at its
+/// corners (a turn above 15°) and each run between two corners is one cubic B-spline edge within
+/// 0.5 µm of the run's points, accepted only where it also stays near the polygon between them
+/// (else the run is halved, down to straight edges). Throws tdk::RuntimeError without Open CASCADE,
+/// when a loop crosses itself or another, or when a solid cannot be built.
 void write_step(const std::filesystem::path& path, const std::vector<Prism>& parts);
-/// Writes the parts as one binary STL, triangulated with the given chordal deflection (m).
-void write_stl(const std::filesystem::path& path, const std::vector<Prism>& parts, double deflection = 1e-5);
+/// The plate as a closed triangle mesh: each loop's polygon extruded as it is (two triangles per
+/// edge on the sides; the caps by ear clipping, `tdk::triangulate`, the holes joined by bridges), so
+/// its volume is the thickness times the polygon's area to rounding. Points closer than 0.1 µm to
+/// the previous one are merged first (the STL's single-precision millimetres resolve ~60 nm at 1 m).
+/// Throws tdk::RuntimeError when a loop crosses itself or another (no solid is made of it).
+Mesh prism_mesh(const Prism& p);
+/// Writes the parts as one binary STL, each its `prism_mesh` (tdk's own writer: no Open CASCADE
+/// needed, and the facets are the outline's own points, not a re-triangulation of fitted curves).
+void write_stl(const std::filesystem::path& path, const std::vector<Prism>& parts);
 
 /// A STEP file read back through Open CASCADE.
 struct StepReadBack {

@@ -49,10 +49,15 @@ struct TrainTeeth {
 TrainTeeth train_teeth(const TrainGears& g, const TeethSpec& t);
 
 /// Report section parts (tables, animations) and files: teeth_<gear>.csv, gear_outlines.dxf,
-/// mesh_stage1.svg, mesh_stage2.svg, and with `cad` train.step, train.stl (when Open CASCADE is there).
+/// mesh_stage1.svg, mesh_stage2.svg, and with `cad` train.stl and train.step (when Open CASCADE is
+/// there) of `solid_parts`.
 void teeth_report(const TrainTeeth& tt, const TeethSpec& t, report::Section& sec);
 /// The assembly at α = 0 as plates: the four gears (face width, bore), the carrier and the arm.
 std::vector<io::Prism> train_parts(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t);
+/// The parts of `train_parts` that are solids: a gear whose outline crosses itself (its check
+/// `teeth.<gear>.outline` fails) is left out, and a note saying so is added to `notes`.
+std::vector<io::Prism> solid_parts(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t,
+                                   std::vector<std::string>& notes);
 /// A given design's train (a study with [design]) with teeth by the study's [teeth]: the design
 /// evaluated, its gears built and cut.
 /// Throws tdk::RuntimeError when the gears do not close (no teeth can be cut on them).
