@@ -42,7 +42,7 @@ VerbResult cam_cad(const Invocation& inv) {
     io::write_stl(inv.out_dir / "cam.stl", barrel.mesh);
     r.files.push_back("cam.stl");
     if (io::occt_available()) {
-      io::write_step(inv.out_dir / "cam.step", barrel.mesh);
+      io::write_step(inv.out_dir / "cam.step", barrel.loft);
       r.files.push_back("cam.step");
     } else {
       r.text += "note: cam.step not written: this tdk was built without Open CASCADE\n";

@@ -64,7 +64,7 @@ Barrel barrel_solid(const CamGeometry& g, const BarrelSpec& b) {
   const int grooves = g.grooves;
   Barrel out;
   out.length = grooves * (h + w) + (grooves + 1) * b.land;
-  out.mesh.name = "cylindrical cam";
+  out.mesh.name = out.loft.name = "cylindrical cam";
   // The profile in (r, z) at each station, counter-clockwise: the bore's foot, the outer surface up
   // through every groove's notch, the bore's head.
   const std::size_t m = 4 + 4 * static_cast<std::size_t>(grooves);
@@ -82,7 +82,12 @@ Barrel barrel_solid(const CamGeometry& g, const BarrelSpec& b) {
     }
     prof.push_back(RZ{ro, out.length});
     prof.push_back(RZ{rb, out.length});
-    for (const auto& [r, z] : prof) out.mesh.vertices.push_back({r * c, r * s, z});
+    out.loft.rings.resize(prof.size());
+    for (std::size_t j = 0; j < prof.size(); ++j) {
+      const auto& [r, z] = prof[j];
+      out.mesh.vertices.push_back({r * c, r * s, z});
+      out.loft.rings[j].push_back({r * c, r * s, z});
+    }
   }
   // Quads between neighbouring stations, two triangles each, outward (θ̂ × the profile's tangent).
   auto id = [&](std::size_t i, std::size_t j) {

@@ -18,7 +18,11 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <GeomAPI_Interpolate.hxx>
 #include <GeomAPI_PointsToBSpline.hxx>
+#include <GeomFill.hxx>
+#include <Geom_Surface.hxx>
+#include <TColStd_HArray1OfReal.hxx>
 #include <TColgp_Array1OfPnt.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <Geom_BSplineCurve.hxx>
@@ -35,7 +39,6 @@
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
-#include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
@@ -245,6 +248,33 @@ void write_step(const std::filesystem::path& path, const std::vector<Prism>& par
   commit(tmp, path);
 }
 
+namespace {
+// The sewn faces as one closed solid, written as a one-product STEP file.
+void write_sewn(const std::filesystem::path& path, BRepBuilderAPI_Sewing& sew, const std::string& name) {
+  sew.Perform();
+  const TopoDS_Shape sewn = sew.SewedShape();
+  TopoDS_Shell shell;
+  int shells = 0;
+  for (TopExp_Explorer e(sewn, TopAbs_SHELL); e.More(); e.Next(), ++shells) shell = TopoDS::Shell(e.Current());
+  if (shells != 1 || sew.NbFreeEdges() > 0)
+    throw RuntimeError(fmt::format("STEP: the faces of '{}' do not close into one shell ({} shells, {} free edges)",
+                                   name, shells, sew.NbFreeEdges()));
+  BRepBuilderAPI_MakeSolid ms(shell);
+  TopoDS_Solid solid = ms.Solid();
+  BRepLib::OrientClosedSolid(solid);
+  STEPControl_Writer w;
+  Interface_Static::SetCVal("write.step.schema", "AP214IS");
+  Interface_Static::SetCVal("write.step.unit", "MM");
+  Interface_Static::SetCVal("write.step.product.name", name.c_str());
+  if (w.Transfer(solid, STEPControl_AsIs) != IFSelect_RetDone)
+    throw RuntimeError(fmt::format("STEP: '{}' could not be transferred", name));
+  const auto tmp = temp_of(path);
+  if (w.Write(tmp.string().c_str()) != IFSelect_RetDone)
+    throw RuntimeError(fmt::format("STEP: cannot write {}", path.string()));
+  commit(tmp, path);
+}
+}  // namespace
+
 void write_step(const std::filesystem::path& path, const Mesh& m) {
   quiet();
   BRepBuilderAPI_Sewing sew(1e-6);  // mm: the triangles share their vertices exactly
@@ -258,27 +288,37 @@ void write_step(const std::filesystem::path& path, const Mesh& m) {
     if (!face.IsDone()) throw RuntimeError(fmt::format("STEP: '{}' has a degenerate triangle", m.name));
     sew.Add(face.Face());
   }
-  sew.Perform();
-  const TopoDS_Shape sewn = sew.SewedShape();
-  TopoDS_Shell shell;
-  int shells = 0;
-  for (TopExp_Explorer e(sewn, TopAbs_SHELL); e.More(); e.Next(), ++shells) shell = TopoDS::Shell(e.Current());
-  if (shells != 1 || sew.NbFreeEdges() > 0)
-    throw RuntimeError(fmt::format("STEP: the faces of '{}' do not close into one shell ({} shells, {} free edges)",
-                                   m.name, shells, sew.NbFreeEdges()));
-  BRepBuilderAPI_MakeSolid ms(shell);
-  TopoDS_Solid solid = ms.Solid();
-  BRepLib::OrientClosedSolid(solid);
-  STEPControl_Writer w;
-  Interface_Static::SetCVal("write.step.schema", "AP214IS");
-  Interface_Static::SetCVal("write.step.unit", "MM");
-  Interface_Static::SetCVal("write.step.product.name", m.name.c_str());
-  if (w.Transfer(solid, STEPControl_AsIs) != IFSelect_RetDone)
-    throw RuntimeError(fmt::format("STEP: '{}' could not be transferred", m.name));
-  const auto tmp = temp_of(path);
-  if (w.Write(tmp.string().c_str()) != IFSelect_RetDone)
-    throw RuntimeError(fmt::format("STEP: cannot write {}", path.string()));
-  commit(tmp, path);
+  write_sewn(path, sew, m.name);
+}
+
+void write_step(const std::filesystem::path& path, const Loft& l) {
+  quiet();
+  const std::size_t n = l.rings.empty() ? 0 : l.rings[0].size();
+  if (l.rings.size() < 3 || n < 3)
+    throw RuntimeError(fmt::format("STEP: '{}' needs at least 3 rings of at least 3 points", l.name));
+  // Each ring a periodic cubic B-spline through its points at the parameters 2πi/n (2π closes it).
+  Handle(TColStd_HArray1OfReal) u = new TColStd_HArray1OfReal(1, static_cast<int>(n) + 1);
+  for (std::size_t i = 0; i <= n; ++i)
+    u->SetValue(static_cast<int>(i) + 1, 2.0 * 3.14159265358979323846 * static_cast<double>(i) / static_cast<double>(n));
+  std::vector<Handle(Geom_BSplineCurve)> ring;
+  for (const auto& r : l.rings) {
+    if (r.size() != n) throw RuntimeError(fmt::format("STEP: the rings of '{}' differ in size", l.name));
+    Handle(TColgp_HArray1OfPnt) p = new TColgp_HArray1OfPnt(1, static_cast<int>(n));
+    for (std::size_t i = 0; i < n; ++i) p->SetValue(static_cast<int>(i) + 1, gp_Pnt(r[i][0] * kMm, r[i][1] * kMm, r[i][2] * kMm));
+    GeomAPI_Interpolate ip(p, u, Standard_True, 1e-9);
+    ip.Perform();
+    if (!ip.IsDone()) throw RuntimeError(fmt::format("STEP: a ring of '{}' cannot be interpolated", l.name));
+    ring.push_back(ip.Curve());
+  }
+  // Each band the ruled surface between two neighbouring rings; neighbouring bands share a ring curve.
+  BRepBuilderAPI_Sewing sew(1e-4);  // mm: the shared rings are the same curves
+  for (std::size_t j = 0; j < ring.size(); ++j) {
+    const Handle(Geom_Surface) band = GeomFill::Surface(ring[j], ring[(j + 1) % ring.size()]);
+    BRepBuilderAPI_MakeFace face(band, 1e-7);
+    if (!face.IsDone()) throw RuntimeError(fmt::format("STEP: a band of '{}' makes no face", l.name));
+    sew.Add(face.Face());
+  }
+  write_sewn(path, sew, l.name);
 }
 
 StepReadBack read_step(const std::filesystem::path& path) {
@@ -293,12 +333,12 @@ StepReadBack read_step(const std::filesystem::path& path) {
   b.MakeCompound(c);
   for (int k = 1; k <= rd.NbShapes(); ++k) b.Add(c, rd.Shape(k));
   r.valid = BRepCheck_Analyzer(c).IsValid();
-  // Volumes from a fine triangulation of the solids (deflection 1 µm): BRepGProp's Gauss integration
-  // over B-spline side faces is off by tenths of a percent, the triangulated volume is not.
-  BRepMesh_IncrementalMesh mesh(c, 1e-3, false, 0.2, false);
+  // Volumes by BRepGProp's adaptive integration to a relative error of 1e-7: its plain Gauss rule is off
+  // by 10 % on a gear's B-spline sides, and a 1 µm triangulation of them (what was used) cost seconds
+  // and still left 3e-5 on a grooved barrel that the adaptive rule gets to 1e-9.
   for (TopExp_Explorer e(c, TopAbs_SOLID); e.More(); e.Next()) {
     GProp_GProps g;
-    BRepGProp::VolumeProperties(e.Current(), g, Standard_True, Standard_False, Standard_True);
+    BRepGProp::VolumeProperties(e.Current(), g, 1e-7, Standard_True);
     r.solid_volumes.push_back(g.Mass() * 1e-9);  // mm³ -> m³
     r.volume += g.Mass() * 1e-9;
     ++r.solids;
@@ -311,6 +351,9 @@ void write_step(const std::filesystem::path&, const std::vector<Prism>&) {
   throw RuntimeError("STEP export needs Open CASCADE: this tdk was built without it (TDK_WITH_OCCT)");
 }
 void write_step(const std::filesystem::path&, const Mesh&) {
+  throw RuntimeError("STEP export needs Open CASCADE: rebuild with TDK_WITH_OCCT=ON (Debian libocct-*-dev)");
+}
+void write_step(const std::filesystem::path&, const Loft&) {
   throw RuntimeError("STEP export needs Open CASCADE: rebuild with TDK_WITH_OCCT=ON (Debian libocct-*-dev)");
 }
 StepReadBack read_step(const std::filesystem::path&) {

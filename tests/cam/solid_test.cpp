@@ -83,15 +83,33 @@ TEST(CamSolid, StepReadsBackAsOneValidSolidOfTheSameVolume) {
   if (!io::occt_available()) GTEST_SKIP() << "built without Open CASCADE";
   CamGeometry g = seed_cam();
   BarrelSpec b;
-  b.stations = 120;  // fewer facets: the STEP writer sews every triangle (a few seconds under ASan)
-  const Barrel barrel = barrel_solid(g, b);
+  const Barrel barrel = barrel_solid(g, b);  // 360 stations, as `tdk cam cad` writes it
   const auto step = tmp("cam.step");
+  io::write_step(step, barrel.loft);
+  const io::StepReadBack r = io::read_step(step);
+  EXPECT_EQ(r.solids, 1);
+  EXPECT_TRUE(r.valid);
+  // The bands are ruled between rings interpolated through the stations, so the solid follows the
+  // groove walls between stations where the facets cut chords: closer to the closed form than the
+  // facets are (their own 1e-3 is the chords' sagitta). The bound is 0.1 %.
+  const double exact = expected_volume(g, b, barrel.length);
+  EXPECT_NEAR(r.volume / exact, 1.0, 1e-3);
+  EXPECT_LE(std::abs(r.volume / exact - 1.0), std::abs(io::mesh_volume(barrel.mesh) / exact - 1.0));
+  // One face a band (4 + 4 per groove) instead of one a facet: 21.5 MB of planar faces became this.
+  EXPECT_LT(std::filesystem::file_size(step), 3'000'000u);
+}
+
+TEST(CamSolid, TheFacetStepOfTheMeshStillReadsBackExactly) {
+  if (!io::occt_available()) GTEST_SKIP() << "built without Open CASCADE";
+  BarrelSpec b;
+  b.stations = 48;  // the facet writer sews every triangle
+  const Barrel barrel = barrel_solid(seed_cam(), b);
+  const auto step = tmp("cam_facets.step");
   io::write_step(step, barrel.mesh);
   const io::StepReadBack r = io::read_step(step);
   EXPECT_EQ(r.solids, 1);
   EXPECT_TRUE(r.valid);
-  EXPECT_NEAR(r.volume / io::mesh_volume(barrel.mesh), 1.0, 1e-6);  // the same facets, exactly
-  EXPECT_NEAR(r.volume / expected_volume(g, b, barrel.length), 1.0, 1e-3);
+  EXPECT_NEAR(r.volume / io::mesh_volume(barrel.mesh), 1.0, 1e-9);  // the same planar facets
 }
 
 // The developed groove and the 3-D centreline on their own layers, the centreline's drawing wholly to

@@ -1,8 +1,8 @@
 #pragma once
 // Solids for CAD: plates extruded from closed outlines (gears, carriers, arms), written as STEP
-// AP214 (one named product per part) and STL, through Open CASCADE (LGPL-2.1 with exception,
-// linked dynamically; optional at build time: `occt_available()` says whether it is there). STEP
-// and STL are written in millimetres; every coordinate given here is in metres. Files are written
+// AP214 (one named product per part) through Open CASCADE (LGPL-2.1 with exception, linked
+// dynamically; optional at build time: `occt_available()` says whether it is there), and as STL by
+// tdk's own writer (always there). STEP and STL are written in millimetres; every coordinate given here is in metres. Files are written
 // to a temporary name and renamed when complete.
 #include <array>
 #include <cstdint>
@@ -40,6 +40,20 @@ double mesh_volume(const Mesh& m);
 void write_step(const std::filesystem::path& path, const Mesh& m);
 /// Writes the mesh as a binary STL (tdk's own writer; no Open CASCADE needed). Atomic.
 void write_stl(const std::filesystem::path& path, const Mesh& m);
+
+/// A solid bounded by ruled bands between closed rings (m): ring j and ring j + 1 (the last with the
+/// first) joined point to point. Every ring has the same number of points n ≥ 3, point i of each at
+/// the same parameter 2πi/n. A body swept round an axis with a profile that varies round it (a barrel
+/// whose grooves wind round it) is one: ring j is profile point j at every station.
+struct Loft {
+  std::string name;  ///< the product name in the STEP file
+  std::vector<std::vector<std::array<double, 3>>> rings;
+};
+/// Writes the loft as one STEP AP214 solid: each ring a periodic cubic B-spline through its points,
+/// each band the ruled surface between two rings, one face each, sewn into one closed shell (a few
+/// faces where a triangle mesh of the same body gives one planar face per facet). Throws
+/// tdk::RuntimeError without Open CASCADE or when the bands do not close.
+void write_step(const std::filesystem::path& path, const Loft& l);
 
 /// True when tdk was built with Open CASCADE.
 bool occt_available();
