@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
-#include "tdk/doe/desirability.hpp"
 #include "tdk/doe/design.hpp"
+#include "tdk/doe/desirability.hpp"
 #include "tdk/doe/run_sheet.hpp"
 #include "tdk/io/csv.hpp"
 
@@ -33,7 +33,8 @@ struct Seed003 {
   }
 };
 
-const RegressionSpec kSpec{{"X1", "X2", "X3"}, ModelOrder::kQuadratic, SsType::kPartial, 0.05, {15, 50, 110}, {10, 5, 30}};
+const RegressionSpec kSpec{{"X1", "X2", "X3"}, ModelOrder::kQuadratic, SsType::kPartial, 0.05, {15, 50, 110},
+                           {10, 5, 30}};
 
 void BM_QuadraticAnalysis(benchmark::State& st) {
   const Seed003 s;

@@ -4,9 +4,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include "tdk/planetary/teeth.hpp"
-#include "tdk/planetary/study.hpp"
 #include "tdk/io/step.hpp"
+#include "tdk/planetary/study.hpp"
+#include "tdk/planetary/teeth.hpp"
 
 namespace {
 
@@ -20,7 +20,8 @@ struct Train {
 
 const Train& train() {
   static const Train t = [] {
-    io::Study st = io::Study::load(std::filesystem::path(TDK_SOURCE_DIR) / "tests/gears/testdata/seed002_requirements_design.toml");
+    io::Study st = io::Study::load(std::filesystem::path(TDK_SOURCE_DIR) /
+                                   "tests/gears/testdata/seed002_requirements_design.toml");
     const auto spec = planetary::parse_study(st);
     Train r;
     r.design = planetary::evaluate_design(spec.poses, spec.given->design, spec.given->fourier, spec.build).design;

@@ -28,7 +28,8 @@ BENCHMARK(BM_Evaluate)->DenseRange(0, 7);
 
 void BM_ProgramAt(benchmark::State& st) {
   MotionProgram p;
-  for (int k = 0; k < st.range(0); ++k) p.rise(0.01, 0.3, MotionLaw::kCycloidal).dwell(0.1).fall(0.01, 0.3, MotionLaw::kPoly345);
+  for (int k = 0; k < st.range(0); ++k)
+    p.rise(0.01, 0.3, MotionLaw::kCycloidal).dwell(0.1).fall(0.01, 0.3, MotionLaw::kPoly345);
   double x = 0.0, acc = 0.0;
   const double L = p.length();
   for (auto _ : st) {

@@ -12,14 +12,14 @@
 #include <memory>
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "tdk/app/capability.hpp"
-#include "tdk/report/section.hpp"
 #include "tdk/core/error.hpp"
+#include "tdk/report/section.hpp"
 #include "tdk/version.hpp"
 
 namespace {
@@ -56,7 +56,8 @@ tdk::ProgressFn make_progress(const std::string& mode, bool quiet) {
   if (mode == "json")
     return [](double f, std::string_view msg) {
       // The message through a JSON encoder: quotes, backslashes and control characters escaped.
-      const std::string m = nlohmann::json(std::string(msg)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      const std::string m =
+          nlohmann::json(std::string(msg)).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
       std::fprintf(stderr, "{\"progress\": %.4f, \"message\": %s}\n", std::clamp(f, 0.0, 1.0), m.c_str());
     };
   if (!::isatty(STDERR_FILENO)) return {};
@@ -83,19 +84,31 @@ void add_globals(CLI::App& app, Globals& g) {
     if (f.name == "help") continue;  // CLI11's own
     const std::string names = (f.short_name.empty() ? "" : "-" + f.short_name + ",") + "--" + f.name;
     CLI::Option* o = nullptr;
-    if (f.name == "out") o = app.add_option(names, g.out, f.help);
-    else if (f.name == "json") o = app.add_flag(names, g.json, f.help);
+    if (f.name == "out")
+      o = app.add_option(names, g.out, f.help);
+    else if (f.name == "json")
+      o = app.add_flag(names, g.json, f.help);
     // A negative seed would wrap to 2^64 - 1 silently: refused.
-    else if (f.name == "seed") o = app.add_option(names, g.seed, f.help)->check(CLI::NonNegativeNumber);
-    else if (f.name == "threads") o = app.add_option(names, g.threads, f.help)->check(CLI::Range(1, 1024));
-    else if (f.name == "quiet") o = app.add_flag(names, g.quiet, f.help);
-    else if (f.name == "verbose") o = app.add_flag(names, g.verbose, f.help);
-    else if (f.name == "progress") o = app.add_option(names, g.progress, f.help)->check(CLI::IsMember({"auto", "json", "none"}));
-    else if (f.name == "png") o = app.add_flag(names, g.png, f.help);
-    else if (f.name == "bom") o = app.add_flag(names, g.bom, f.help);
-    else if (f.name == "no-bom") o = app.add_flag(names, g.no_bom, f.help);
-    else if (f.name == "report") o = app.add_flag(names, g.report, f.help);
-    else if (f.name == "set") o = app.add_option(names, g.sets, f.help);
+    else if (f.name == "seed")
+      o = app.add_option(names, g.seed, f.help)->check(CLI::NonNegativeNumber);
+    else if (f.name == "threads")
+      o = app.add_option(names, g.threads, f.help)->check(CLI::Range(1, 1024));
+    else if (f.name == "quiet")
+      o = app.add_flag(names, g.quiet, f.help);
+    else if (f.name == "verbose")
+      o = app.add_flag(names, g.verbose, f.help);
+    else if (f.name == "progress")
+      o = app.add_option(names, g.progress, f.help)->check(CLI::IsMember({"auto", "json", "none"}));
+    else if (f.name == "png")
+      o = app.add_flag(names, g.png, f.help);
+    else if (f.name == "bom")
+      o = app.add_flag(names, g.bom, f.help);
+    else if (f.name == "no-bom")
+      o = app.add_flag(names, g.no_bom, f.help);
+    else if (f.name == "report")
+      o = app.add_flag(names, g.report, f.help);
+    else if (f.name == "set")
+      o = app.add_option(names, g.sets, f.help);
     if (o && !f.value_name.empty()) o->type_name(f.value_name);
   }
 }
@@ -116,7 +129,7 @@ std::string root_footer() {
 struct Chosen {
   std::string cap, verb;
   std::string study;
-  std::map<std::string, std::string> values;  // value flags: name -> value as typed
+  std::map<std::string, std::string> values;                                 // value flags: name -> value as typed
   std::map<const tdk::app::Flag*, std::pair<bool*, CLI::Option*>> switches;  // switch flags of every verb
   const tdk::app::Verb* spec = nullptr;
   std::vector<std::unique_ptr<std::string>> storage;
@@ -181,8 +194,10 @@ bool apply_flags(const Chosen& chosen, const Globals& g, tdk::app::Invocation& i
       continue;
     }
     if (f.kind == tdk::app::Flag::Kind::kList) value = tdk::app::list_value_to_toml(value);
-    if (!f.key.empty()) inv.overrides.emplace_back(f.key, value);
-    else inv.options[f.name] = value;
+    if (!f.key.empty())
+      inv.overrides.emplace_back(f.key, value);
+    else
+      inv.options[f.name] = value;
   }
   for (const auto& s : g.sets) {
     const auto eq = s.find('=');
@@ -251,13 +266,14 @@ int run(const Chosen& chosen, const Globals& g) {
       // Default out/<study>/<noun>-<verb>/: two verbs on one study never overwrite each other's files.
       const std::string stem = inv.study ? inv.study->stem().string() : chosen.cap;
       const std::string sub = chosen.spec->shared_output ? chosen.cap : chosen.cap + "-" + chosen.verb;
-      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / sub
-                                  : std::filesystem::path(g.out);
+      inv.out_dir = g.out.empty() ? std::filesystem::path("out") / stem / sub : std::filesystem::path(g.out);
       r = tdk::app::run_verb(chosen.cap, chosen.verb, inv);
     }
     close_bar();
-    if (inv.json) std::cout << r.json.dump(2) << "\n";
-    else std::cout << tdk::report::cite_papers(r.text) << (r.text.empty() || r.text.back() == '\n' ? "" : "\n");
+    if (inv.json)
+      std::cout << r.json.dump(2) << "\n";
+    else
+      std::cout << tdk::report::cite_papers(r.text) << (r.text.empty() || r.text.back() == '\n' ? "" : "\n");
     if (!inv.json && !r.files.empty() && inv.verbosity >= 0)
       std::fprintf(stderr, "tdk: %zu files in %s\n", r.files.size(), inv.out_dir.string().c_str());
     return r.exit_code;
@@ -289,9 +305,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  CLI::App app{fmt::format("tdk {} — Transplanter Design Kit: design, simulate and test seedling transplanting "
-                           "machines.\nUsage: tdk <noun> <verb> [STUDY.toml] [flags]",
-                           tdk::kVersion)};
+  CLI::App app{
+      fmt::format("tdk {} — Transplanter Design Kit: design, simulate and test seedling transplanting "
+                  "machines.\nUsage: tdk <noun> <verb> [STUDY.toml] [flags]",
+                  tdk::kVersion)};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(tdk::kVersion) + " (" + tdk::kGitRevision + ")");
   app.footer(root_footer());

@@ -134,14 +134,17 @@ void bind_dem(py::module_& root) {
                          "A DEM model and state from a study's [dem] section. SI units: m, s, kg, N, rad.")
       .def(py::init(&make_simulation), py::arg("text"), py::arg("name"), py::arg("overrides"), py::arg("seed") = 1,
            py::arg("threads") = 1)
-      .def_property_readonly("n", [](const Simulation& s) { return s.state.size(); }, "Particle count.")
-      .def_property_readonly("step", [](const Simulation& s) { return s.state.step; }, "Steps taken since t = 0.")
+      .def_property_readonly(
+          "n", [](const Simulation& s) { return s.state.size(); }, "Particle count.")
+      .def_property_readonly(
+          "step", [](const Simulation& s) { return s.state.step; }, "Steps taken since t = 0.")
       .def_property_readonly(
           "time_s", [](const Simulation& s) { return static_cast<double>(s.state.step) * s.spec.model.dt; },
           "Simulated time (s).")
-      .def_property_readonly("dt_s", [](const Simulation& s) { return s.spec.model.dt; }, "Time step (s).")
-      .def_property_readonly("duration_s", [](const Simulation& s) { return s.spec.duration; },
-                             "The study's simulated time (s).")
+      .def_property_readonly(
+          "dt_s", [](const Simulation& s) { return s.spec.model.dt; }, "Time step (s).")
+      .def_property_readonly(
+          "duration_s", [](const Simulation& s) { return s.spec.duration; }, "The study's simulated time (s).")
       .def_property_readonly(
           "schedule",
           [](const Simulation& s) {
@@ -154,8 +157,10 @@ void bind_dem(py::module_& root) {
             return d;
           },
           "The study's schedule in steps: end_step, record_every, frame_every, checkpoint_every.")
-      .def_property_readonly("warnings", [](const Simulation& s) { return s.warnings; }, "The study's checks' warnings.")
-      .def_readwrite("threads", &Simulation::threads, "Worker threads of the force pass (results identical at any count).")
+      .def_property_readonly(
+          "warnings", [](const Simulation& s) { return s.warnings; }, "The study's checks' warnings.")
+      .def_readwrite("threads", &Simulation::threads,
+                     "Worker threads of the force pass (results identical at any count).")
       .def_property_readonly("checkpoint_tag", [](const Simulation& s) { return s.tag; })
       .def(
           "advance",
@@ -169,8 +174,8 @@ void bind_dem(py::module_& root) {
       .def(
           "run",
           [](py::object self, std::optional<long> end_step, std::optional<long> record_every,
-             std::optional<long> frame_every, std::optional<long> checkpoint_every, std::optional<std::string> checkpoint,
-             py::object on_frame, py::object on_record) {
+             std::optional<long> frame_every, std::optional<long> checkpoint_every,
+             std::optional<std::string> checkpoint, py::object on_frame, py::object on_record) {
             Simulation& s = self.cast<Simulation&>();
             dem::RunOptions o = dem::run_options(s.spec, {});  // the study's schedule, then what is given
             o.threads = std::max(1, s.threads);
@@ -188,33 +193,60 @@ void bind_dem(py::module_& root) {
             return summary_dict(sum);
           },
           py::arg("end_step") = py::none(), py::arg("record_every") = py::none(), py::arg("frame_every") = py::none(),
-          py::arg("checkpoint_every") = py::none(), py::arg("checkpoint") = py::none(), py::arg("on_frame") = py::none(),
-          py::arg("on_record") = py::none(),
+          py::arg("checkpoint_every") = py::none(), py::arg("checkpoint") = py::none(),
+          py::arg("on_frame") = py::none(), py::arg("on_record") = py::none(),
           "dem::run (the time loop of `tdk dem run`) to end_step, GIL released; the schedule defaults to the study's "
           "(duration_s, output_interval_s, record_interval_s), in steps. on_frame / on_record get the Simulation; "
           "checkpoint: a file kept at every checkpoint and at the end. Returns the run's summary.")
       .def_property_readonly(
-          "positions", [](py::object self) { auto& s = self.cast<Simulation&>(); return vec3_view(s.state.x, s.state.size(), self, true); },
+          "positions",
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return vec3_view(s.state.x, s.state.size(), self, true);
+          },
           "Centres (m), (N, 3) float64 view.")
       .def_property_readonly(
-          "velocities", [](py::object self) { auto& s = self.cast<Simulation&>(); return vec3_view(s.state.v, s.state.size(), self, true); },
+          "velocities",
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return vec3_view(s.state.v, s.state.size(), self, true);
+          },
           "Velocities (m/s), (N, 3) float64 view.")
       .def_property_readonly(
           "angular_velocities",
-          [](py::object self) { auto& s = self.cast<Simulation&>(); return vec3_view(s.state.w, s.state.size(), self, true); },
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return vec3_view(s.state.w, s.state.size(), self, true);
+          },
           "Angular velocities (rad/s), (N, 3) float64 view.")
       .def_property_readonly(
-          "radii", [](py::object self) { auto& s = self.cast<Simulation&>(); return view(s.state.r, s.state.size(), 1, self, false); },
+          "radii",
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return view(s.state.r, s.state.size(), 1, self, false);
+          },
           "Radii (m), read-only view.")
       .def_property_readonly(
-          "masses", [](py::object self) { auto& s = self.cast<Simulation&>(); return view(s.state.m, s.state.size(), 1, self, false); },
+          "masses",
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return view(s.state.m, s.state.size(), 1, self, false);
+          },
           "Masses (kg), read-only view.")
       .def_property_readonly(
-          "ids", [](py::object self) { auto& s = self.cast<Simulation&>(); return view(s.state.id, s.state.size(), 1, self, false); },
-          "Creation index of each particle (uint32), read-only view: the particle at row i changes when the engine re-sorts.")
+          "ids",
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return view(s.state.id, s.state.size(), 1, self, false);
+          },
+          "Creation index of each particle (uint32), read-only view: the particle at row i changes when the engine "
+          "re-sorts.")
       .def_property_readonly(
           "materials",
-          [](py::object self) { auto& s = self.cast<Simulation&>(); return view(s.state.type, s.state.size(), 1, self, false); },
+          [](py::object self) {
+            auto& s = self.cast<Simulation&>();
+            return view(s.state.type, s.state.size(), 1, self, false);
+          },
           "Material index of each particle (uint16), read-only view.")
       .def_property_readonly(
           "forces", [](const Simulation& s) { return vec3_copy(s.state.f, s.state.size()); },
@@ -259,16 +291,19 @@ void bind_dem(py::module_& root) {
             return d;
           },
           "Energies (J) and contact counts.")
-      .def("recompute_forces",
-           [](Simulation& s) {
-             py::gil_scoped_release nogil;
-             dem::compute_forces(s.spec.model, s.state, std::max(1, s.threads));
-           },
-           "Forces, torques and wall loads at the current positions and velocities (after editing them).")
-      .def("state_hash", [](const Simulation& s) { return dem::state_hash(s.state); },
-           "FNV-1a 64 of x, v, w in creation order (equal hashes: equal states).")
       .def(
-          "save_checkpoint", [](const Simulation& s, const std::string& path) { dem::save_checkpoint(path, s.state, s.tag); },
+          "recompute_forces",
+          [](Simulation& s) {
+            py::gil_scoped_release nogil;
+            dem::compute_forces(s.spec.model, s.state, std::max(1, s.threads));
+          },
+          "Forces, torques and wall loads at the current positions and velocities (after editing them).")
+      .def(
+          "state_hash", [](const Simulation& s) { return dem::state_hash(s.state); },
+          "FNV-1a 64 of x, v, w in creation order (equal hashes: equal states).")
+      .def(
+          "save_checkpoint",
+          [](const Simulation& s, const std::string& path) { dem::save_checkpoint(path, s.state, s.tag); },
           py::arg("path"), "Writes the whole state (atomically) for a bit-identical continuation.")
       .def(
           "restored",

@@ -270,7 +270,8 @@ void bind_engines(py::module_& root) {
         if (strategy == "rand1")
           opt.strategy = optim::DeStrategy::kRand1;
         else if (strategy != "current-to-best1")
-          throw InputError(Problem{"", 0, 0, "strategy", "unknown strategy '" + strategy + "'", "current-to-best1 or rand1"});
+          throw InputError(
+              Problem{"", 0, 0, "strategy", "unknown strategy '" + strategy + "'", "current-to-best1 or rand1"});
         return result_dict(optim::differential_evolution(f, box_of(lo, hi), opt));
       },
       py::arg("f"), py::arg("lo"), py::arg("hi"), py::arg("population") = 0, py::arg("generations") = 300,
@@ -280,8 +281,9 @@ void bind_engines(py::module_& root) {
       "Returns {x, f, evaluations, summary}.");
   o.def(
       "nelder_mead",
-      [](const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0, const std::vector<double>& lo,
-         const std::vector<double>& hi, int max_evaluations, double initial_step, double tol_f, double tol_x) {
+      [](const std::function<double(const std::vector<double>&)>& f, std::vector<double> x0,
+         const std::vector<double>& lo, const std::vector<double>& hi, int max_evaluations, double initial_step,
+         double tol_f, double tol_x) {
         optim::NelderMeadOptions opt;
         opt.max_evaluations = max_evaluations;
         opt.initial_step = initial_step;
@@ -303,19 +305,23 @@ void bind_engines(py::module_& root) {
         const optim::Residuals r = [&](const std::vector<double>& x, std::vector<double>& out) {
           std::vector<double> v = residuals(x);
           if (v.size() != out.size())
-            throw InputError(Problem{"", 0, 0, "residuals", "the residual function returned " + std::to_string(v.size()) +
-                                                                 " values, not m = " + std::to_string(out.size()), ""});
+            throw InputError(Problem{"", 0, 0, "residuals",
+                                     "the residual function returned " + std::to_string(v.size()) +
+                                         " values, not m = " + std::to_string(out.size()),
+                                     ""});
           out = std::move(v);
         };
         return result_dict(optim::levenberg_marquardt(r, std::move(x0), m, opt));
       },
       py::arg("residuals"), py::arg("x0"), py::arg("m"), py::arg("max_iterations") = 100,
-      "Least squares Σ r_i(x)² by Levenberg–Marquardt; residuals(x) returns m values. Returns {x, f, evaluations, summary}.");
+      "Least squares Σ r_i(x)² by Levenberg–Marquardt; residuals(x) returns m values. Returns {x, f, evaluations, "
+      "summary}.");
 
   py::module_ d = root.def_submodule("doe", "Designs of experiments in coded units (doe/design.hpp)");
   d.def("orthogonal_array_names", &doe::orthogonal_array_names);
   d.def(
-      "orthogonal_array", [](const std::string& name) { return design([&] { return doe::orthogonal_array(name); }, "name"); },
+      "orthogonal_array",
+      [](const std::string& name) { return design([&] { return doe::orthogonal_array(name); }, "name"); },
       py::arg("name"), "A Taguchi orthogonal array (L4 … L27), levels 1..s.");
   d.def(
       "full_factorial", [](int k) { return design([&] { return doe::full_factorial(k); }, "k"); }, py::arg("k"),
@@ -343,7 +349,8 @@ void bind_engines(py::module_& root) {
         else if (type == "face-centred")
           t = doe::CcdType::kFaceCentred;
         else if (type != "circumscribed")
-          throw InputError(Problem{"", 0, 0, "type", "unknown type '" + type + "'", "circumscribed, inscribed or face-centred"});
+          throw InputError(
+              Problem{"", 0, 0, "type", "unknown type '" + type + "'", "circumscribed, inscribed or face-centred"});
         return design([&] { return doe::central_composite(k, t, alpha, centre); }, "k");
       },
       py::arg("k"), py::arg("type") = "circumscribed", py::arg("alpha") = 0.0, py::arg("centre") = 6,

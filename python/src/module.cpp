@@ -99,7 +99,8 @@ py::dict run_verb(const std::string& noun, const std::string& verb, std::optiona
   d["text"] = r.text;
   d["files"] = r.files;
   py::list tables;
-  for (const auto& [file, t] : capture.tables) tables.append(py::make_tuple(file, py::cast(t.columns()), table_columns(t)));
+  for (const auto& [file, t] : capture.tables)
+    tables.append(py::make_tuple(file, py::cast(t.columns()), table_columns(t)));
   d["tables"] = tables;
   py::list svgs;
   for (const auto& [file, svg] : capture.svgs) svgs.append(py::make_tuple(file, svg));
@@ -147,12 +148,13 @@ PYBIND11_MODULE(_tdk, m) {
     }
   });
 
-  m.def("run_verb", &run_verb, py::arg("noun"), py::arg("verb"), py::arg("text"), py::arg("name"),
-        py::arg("overrides"), py::arg("options"), py::arg("out_dir"), py::arg("seed"), py::arg("threads"),
+  m.def("run_verb", &run_verb, py::arg("noun"), py::arg("verb"), py::arg("text"), py::arg("name"), py::arg("overrides"),
+        py::arg("options"), py::arg("out_dir"), py::arg("seed"), py::arg("threads"),
         "Runs `tdk <noun> <verb>` in-process on a study given as TOML text; returns a dict with exit_code, "
         "outcome, json (summary.json's text), text, files, tables [(file, columns, {column: array})] and "
         "svgs [(file, svg)]. Files are written only when out_dir is given.");
-  m.def("capabilities", &capabilities, "Every capability: [(noun, help, [(verb, help, [(flag, key, help)], takes_study)])]");
+  m.def("capabilities", &capabilities,
+        "Every capability: [(noun, help, [(verb, help, [(flag, key, help)], takes_study)])]");
 
   bind_engines(m);
   bind_dem(m);

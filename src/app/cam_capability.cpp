@@ -56,7 +56,8 @@ VerbResult cam_cad(const Invocation& inv) {
 VerbResult cam_audit(VerbContext& ctx) {
   const CamSpec c = cam::parse_spec(ctx.study);
   ctx.study.finish();
-  return audit_result(ctx, "cam audit", "cam_audit", "Audit of the cam end-effector paper (Cui et al. 2022), §2.1: cam and forces",
+  return audit_result(ctx, "cam audit", "cam_audit",
+                      "Audit of the cam end-effector paper (Cui et al. 2022), §2.1: cam and forces",
                       cam::seed001_cam_audit(c));
 }
 
@@ -79,7 +80,8 @@ std::vector<Flag> cam_flags() {
 Capability make_cam_capability() {
   Capability c;
   c.name = "cam";
-  c.help = "Cylindrical cam of the adjustable-spacing end-effector (Cui et al. 2022): profile, schedules, forces, stress";
+  c.help =
+      "Cylindrical cam of the adjustable-spacing end-effector (Cui et al. 2022): profile, schedules, forces, stress";
   c.report_title = "The cam end-effector paper (Cui et al. 2022): the cylindrical-cam spacing mechanism";
   c.verbs = {
       {.name = "run",

@@ -47,8 +47,8 @@ std::string man_page() {
   for (const auto& c : registry()) {
     s += ".SS " + roff(c.name) + "\n" + roff(c.help) + "\n";
     for (const auto& v : c.verbs) {
-      s += fmt::format(".TP\n.B tdk {} {}{}\n{}\n", roff(c.name), roff(v.name), v.takes_study ? " \\fISTUDY.toml\\fR" : "",
-                       roff(v.help));
+      s += fmt::format(".TP\n.B tdk {} {}{}\n{}\n", roff(c.name), roff(v.name),
+                       v.takes_study ? " \\fISTUDY.toml\\fR" : "", roff(v.help));
       for (const auto& f : v.flags)
         s += fmt::format(".br\n\\fB{}\\fR  {}{}\n", roff(flag_synopsis(f)), roff(f.help),
                          f.key.empty() ? "" : " (study key \\fB" + roff(f.key) + "\\fR)");
@@ -75,7 +75,8 @@ std::string bash_completion() {
   for (const auto& c : registry()) {
     std::string verbs;
     for (const auto& v : c.verbs) verbs += (verbs.empty() ? "" : " ") + v.name;
-    s += "    " + c.name + ")\n      if [ \"$COMP_CWORD\" -eq 2 ]; then words=\"" + verbs + "\"\n      else case \"$verb\" in\n";
+    s += "    " + c.name + ")\n      if [ \"$COMP_CWORD\" -eq 2 ]; then words=\"" + verbs +
+         "\"\n      else case \"$verb\" in\n";
     for (const auto& v : c.verbs) {
       std::string flags;
       for (const auto& f : v.flags) flags += " --" + f.name;

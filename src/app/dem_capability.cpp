@@ -110,7 +110,8 @@ VerbResult bench_dem(const Invocation& inv) {
   st.finish();
   const std::optional<std::filesystem::path> bed =
       inv.option("bed") ? std::optional<std::filesystem::path>(*inv.option("bed")) : std::nullopt;
-  const long steps = count_option(inv, "steps", 20000, std::numeric_limits<long>::max(), "--steps 20000", "positive step count");
+  const long steps =
+      count_option(inv, "steps", 20000, std::numeric_limits<long>::max(), "--steps 20000", "positive step count");
   const long tiles = count_option(inv, "tile", 1, 64, "--tile 7", "tile count from 1 to 64");
   const int threads = std::max(1, inv.run.threads);
   dem::BenchCase bc{std::move(spec.model), bed ? dem::read_particle_csv(*bed) : std::move(spec.particles)};
@@ -135,7 +136,8 @@ Capability make_dem_capability() {
   c.name = "dem";
   c.help = "Discrete element simulation of spheres (Hertz-Mindlin, rolling friction, plane walls)";
   c.report_title = "Discrete element engine";
-  c.verbs.push_back(Verb{"run", "Run a DEM study: VTP/PVD frames, time series, checkpoints",
+  c.verbs.push_back(Verb{"run",
+                         "Run a DEM study: VTP/PVD frames, time series, checkpoints",
                          {option_flag("restart", "Continue from a checkpoint file written by an earlier run", "FILE"),
                           key_flag("dem.duration_s", "Simulated time (s)")},
                          run_dem});

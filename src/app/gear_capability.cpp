@@ -9,10 +9,10 @@
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
-#include "tdk/planetary/study.hpp"
-#include "tdk/planetary/teeth.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/io/output.hpp"
+#include "tdk/planetary/study.hpp"
+#include "tdk/planetary/teeth.hpp"
 
 namespace tdk::app {
 
@@ -35,7 +35,9 @@ VerbResult run_gear(const Invocation& inv, Mode mode) {
   VerbResult r;
   r.json = tt.json;
   r.text = tt.text;
-  r.section = report::Section("gear-teeth", "Teeth on the noncircular gears of the planting mechanism (Chen et al. 2026), by simulated generation");
+  r.section = report::Section(
+      "gear-teeth",
+      "Teeth on the noncircular gears of the planting mechanism (Chen et al. 2026), by simulated generation");
   r.section.paragraph(tt.text);
   teeth_report(tt, teeth, r.section);
   if (inv.write_files) {
@@ -74,13 +76,15 @@ Capability make_gear_capability() {
       key_flag("teeth.shaper_teeth", "teeth of the shaper cutter (≥ 12)"),
       key_flag("teeth.profile_shift", "profile shift coefficient x of the driver gears (the driven get −x)"),
       key_flag("teeth.backlash_mm", "circumferential backlash allowance per mesh"),
-      key_flag("teeth.closure", "module (adjust the module to close the tooth count, default) | scale (scale the curves)"),
+      key_flag("teeth.closure",
+               "module (adjust the module to close the tooth count, default) | scale (scale the curves)"),
       key_flag("teeth.face_width_mm", "gear face width (CAD)"),
       key_flag("teeth.bore_diameter_mm", "bore of every gear (0: none)"),
       key_flag("gears.module_mm", "nominal module")};
   c.verbs.push_back({.name = "teeth",
-                     .help = "Generate the tooth profiles of the design's four gears, check them, write CSV/DXF and the "
-                             "meshing animations",
+                     .help =
+                         "Generate the tooth profiles of the design's four gears, check them, write CSV/DXF and the "
+                         "meshing animations",
                      .flags = flags,
                      .run = [](const Invocation& i) { return run_gear(i, Mode::kTeeth); }});
   c.verbs.push_back({.name = "check",
@@ -88,10 +92,11 @@ Capability make_gear_capability() {
                              "contact ratio (exit 3 when one fails)",
                      .flags = flags,
                      .run = [](const Invocation& i) { return run_gear(i, Mode::kCheck); }});
-  c.verbs.push_back({.name = "cad",
-                     .help = "Everything of `teeth`, plus train.step (AP214) and train.stl: the four gears, carrier and arm",
-                     .flags = flags,
-                     .run = [](const Invocation& i) { return run_gear(i, Mode::kCad); }});
+  c.verbs.push_back(
+      {.name = "cad",
+       .help = "Everything of `teeth`, plus train.step (AP214) and train.stl: the four gears, carrier and arm",
+       .flags = flags,
+       .run = [](const Invocation& i) { return run_gear(i, Mode::kCad); }});
   return c;
 }
 

@@ -1,12 +1,13 @@
-// `tdk needle`: the seedling-picking finger of seed 001 against tray cells (seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)).
+// `tdk needle`: the seedling-picking finger of seed 001 against tray cells (seed 001, eq. (6); seed 001, eq. (7); seed
+// 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)).
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
-#include "tdk/tray/study.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/io/output.hpp"
+#include "tdk/tray/study.hpp"
 
 namespace tdk::app {
 namespace {
@@ -53,21 +54,21 @@ NeedleStudy parse_needle_study(io::Study& st, bool family) {
 
 json fit_json(const tray::NeedleFit& f, bool ok) {
   return {{"tray", f.tray},
-                   {"fits", ok},
-                   {"ridge_angle_deg", to_deg(f.theta)},
-                   {"ridge_angle_eq7_deg", to_deg(f.theta_computed)},
-                   {"beta_deg", to_deg(f.beta)},
-                   {"beta_min_deg", to_deg(f.range.beta_min)},
-                   {"beta_max_deg", to_deg(f.range.beta_max)},
-                   {"l_AC_mm", to_mm(f.range.l_AC)},
-                   {"tip_opening_mm", to_mm(f.tip_opening)},
-                   {"alpha_for_tip_deg", to_deg(f.alpha_for_tip)},
-                   {"wall_contact_depth_mm", std::isfinite(f.wall_contact_depth) ? json(to_mm(f.wall_contact_depth))
-                                                                                  : json(nullptr)},
-                   {"length_limit_mm", to_mm(f.length_limit)},
-                   {"d3_window_mm", {to_mm(f.d3_lo), to_mm(f.d3_hi)}},
-                   {"d3_window_at_beta_mm", {to_mm(f.d3_lo_beta), to_mm(f.d3_hi_beta)}},
-                   {"checks", f.checks.to_json()}};
+          {"fits", ok},
+          {"ridge_angle_deg", to_deg(f.theta)},
+          {"ridge_angle_eq7_deg", to_deg(f.theta_computed)},
+          {"beta_deg", to_deg(f.beta)},
+          {"beta_min_deg", to_deg(f.range.beta_min)},
+          {"beta_max_deg", to_deg(f.range.beta_max)},
+          {"l_AC_mm", to_mm(f.range.l_AC)},
+          {"tip_opening_mm", to_mm(f.tip_opening)},
+          {"alpha_for_tip_deg", to_deg(f.alpha_for_tip)},
+          {"wall_contact_depth_mm",
+           std::isfinite(f.wall_contact_depth) ? json(to_mm(f.wall_contact_depth)) : json(nullptr)},
+          {"length_limit_mm", to_mm(f.length_limit)},
+          {"d3_window_mm", {to_mm(f.d3_lo), to_mm(f.d3_hi)}},
+          {"d3_window_at_beta_mm", {to_mm(f.d3_lo_beta), to_mm(f.d3_hi_beta)}},
+          {"checks", f.checks.to_json()}};
 }
 
 // Every constraint of every tray, as one table, one check list (ids "<tray>.<id>") and one fit row per tray.
@@ -96,7 +97,8 @@ NeedleTables needle_tables(const std::vector<tray::NeedleFit>& fits) {
     const bool ok = f.checks.all_pass();
     n.fitting += ok;
     n.fit.add_row({f.tray, std::string(ok ? "yes" : "no"), failed, to_deg(f.theta), to_deg(f.range.beta_min),
-                   to_deg(f.range.beta_max), to_mm(f.tip_opening), to_mm(f.length_limit), to_mm(f.d3_lo), to_mm(f.d3_hi)});
+                   to_deg(f.range.beta_max), to_mm(f.tip_opening), to_mm(f.length_limit), to_mm(f.d3_lo),
+                   to_mm(f.d3_hi)});
     n.trays.push_back(fit_json(f, ok));
   }
   return n;
@@ -107,7 +109,8 @@ VerbResult needle_verb(VerbContext& ctx, bool family) {
   ctx.study.finish();
   // Re-point at the study's own trays (the vector was moved into `n`): find by name.
   std::vector<tray::NeedleFit> fits;
-  for (const tray::Tray* t : n.trays) fits.push_back(tray::check_needle(n.finger, *tray::find_tray(t->name, n.user), n.options));
+  for (const tray::Tray* t : n.trays)
+    fits.push_back(tray::check_needle(n.finger, *tray::find_tray(t->name, n.user), n.options));
   const NeedleTables tb = needle_tables(fits);
 
   VerbResult out;
@@ -116,12 +119,13 @@ VerbResult needle_verb(VerbContext& ctx, bool family) {
               {"trays", tb.trays},
               {"fitting", tb.fitting},
               {"pass", tb.all.all_pass()}};
-  out.text = fmt::format("finger d1 = {:.1f} mm, α = {:.1f}°, entry {:.1f}° from the {}, d3 = {:.1f} mm, ε = {:.1f} mm\n",
-                         to_mm(n.finger.root_opening), to_deg(n.finger.included_angle), to_deg(n.finger.entry_angle),
-                         tray::to_string(n.finger.convention), to_mm(n.finger.needle_spacing),
-                         to_mm(n.finger.edge_distance));
+  out.text =
+      fmt::format("finger d1 = {:.1f} mm, α = {:.1f}°, entry {:.1f}° from the {}, d3 = {:.1f} mm, ε = {:.1f} mm\n",
+                  to_mm(n.finger.root_opening), to_deg(n.finger.included_angle), to_deg(n.finger.entry_angle),
+                  tray::to_string(n.finger.convention), to_mm(n.finger.needle_spacing), to_mm(n.finger.edge_distance));
   if (family) {
-    for (const auto& f : fits) out.text += fmt::format("  {:<14} {}\n", f.tray, f.checks.all_pass() ? "fits" : "does not fit");
+    for (const auto& f : fits)
+      out.text += fmt::format("  {:<14} {}\n", f.tray, f.checks.all_pass() ? "fits" : "does not fit");
     out.text += fmt::format("fits {} of {} trays", tb.fitting, fits.size());
   } else {
     for (const auto& f : fits) out.text += f.tray + ":\n" + f.checks.to_text();
@@ -149,7 +153,8 @@ VerbResult needle_audit(VerbContext& ctx) {
   st.finish();
   const Audit a = tray::seed001_needle_audit(n.finger, tray::find_tray(n.trays[0]->name, n.user),
                                              tray::find_tray(n.trays[1]->name, n.user));
-  return audit_result(ctx, "needle audit", "needle_audit", "Audit of the cam end-effector paper (Cui et al. 2022), §2.2: finger and needles", a);
+  return audit_result(ctx, "needle audit", "needle_audit",
+                      "Audit of the cam end-effector paper (Cui et al. 2022), §2.2: finger and needles", a);
 }
 
 std::vector<Flag> needle_flags() {
@@ -165,7 +170,9 @@ std::vector<Flag> needle_flags() {
 Capability make_needle_capability() {
   Capability c;
   c.name = "needle";
-  c.help = "Seedling-picking finger of the cam end-effector paper (Cui et al. 2022) against tray cells: eq. (6)-(10) with margins";
+  c.help =
+      "Seedling-picking finger of the cam end-effector paper (Cui et al. 2022) against tray cells: eq. (6)-(10) with "
+      "margins";
   c.report_title = "The cam end-effector paper (Cui et al. 2022): the picking finger and its needles";
   c.verbs = {
       {.name = "check",

@@ -6,9 +6,9 @@
 
 #include "capabilities.hpp"
 #include "figure_style.hpp"
-#include "tdk/plot/style.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/io/output.hpp"
+#include "tdk/plot/style.hpp"
 #include "tdk/version.hpp"
 
 namespace tdk::app {
@@ -17,17 +17,9 @@ const std::vector<Capability>& registry() {
   // Report order: the cam end-effector paper (cam, tray, needle; doe holds its L9 and the feeding-device
   // paper's BBD; dem), the planting-mechanism paper (planetary), the feeding-device paper (feed).
   static const std::vector<Capability> r = {
-      make_cam_capability(),
-      make_tray_capability(),
-      make_needle_capability(),
-      make_thin_capability(),
-      make_doe_capability(),
-      make_dem_capability(),
-      make_planetary_capability(),
-      make_gear_capability(),
-      make_feed_capability(),
-      make_sweep_capability(),
-      make_pot_capability(),
+      make_cam_capability(),  make_tray_capability(),  make_needle_capability(),    make_thin_capability(),
+      make_doe_capability(),  make_dem_capability(),   make_planetary_capability(), make_gear_capability(),
+      make_feed_capability(), make_sweep_capability(), make_pot_capability(),
   };
   return r;
 }
@@ -157,9 +149,10 @@ void Output::json(const std::string& name, const nlohmann::json& j) {
 const std::vector<std::string>& Output::files() const { return dir_ ? dir_->files() : none_; }
 
 io::Study load_study(const Invocation& inv) {
-  io::Study st = inv.study_text ? io::Study::parse(*inv.study_text, inv.study ? inv.study->string() : "(text)", inv.overrides)
-                 : inv.study    ? io::Study::load(*inv.study, inv.overrides)
-                                : io::Study::empty(inv.overrides);
+  io::Study st = inv.study_text
+                     ? io::Study::parse(*inv.study_text, inv.study ? inv.study->string() : "(text)", inv.overrides)
+                 : inv.study ? io::Study::load(*inv.study, inv.overrides)
+                             : io::Study::empty(inv.overrides);
   st.check_only(inv.check_only);
   apply_figure_section(st);  // every capability's [figure] section, read in one place
   return st;
@@ -208,8 +201,8 @@ VerbResult run_verb(const std::string& capability, const std::string& verb, cons
   return r;
 }
 
-void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st,
-                          VerbResult& r, double wall_s) {
+void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st, VerbResult& r,
+                          double wall_s) {
   if (!inv.write_files) return;
   io::OutputDir out(inv.out_dir);
   out.write_json("summary.json", r.json);
@@ -414,8 +407,11 @@ VerbResult run_demo(const Invocation& inv) {
   const std::string html = demo_report(sections, done, wall, inv.quick);
   io::OutputDir out(inv.out_dir);
   out.write_text("report.html", html);
-  all.json = {{"report", (inv.out_dir / "report.html").string()}, {"studies", studies}, {"failures", failures},
-              {"wall_s", wall}, {"quick", inv.quick}};
+  all.json = {{"report", (inv.out_dir / "report.html").string()},
+              {"studies", studies},
+              {"failures", failures},
+              {"wall_s", wall},
+              {"quick", inv.quick}};
   for (const auto& f : out.files()) all.files.push_back(f);
   all.text += fmt::format("report: {}\n", (inv.out_dir / "report.html").string());
   all.exit_code = failures ? 1 : 0;

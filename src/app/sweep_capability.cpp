@@ -213,13 +213,15 @@ VerbResult run_collect(const Invocation& inv) {
 // verification against the targets.
 VerbResult run_calibrate(const Invocation& inv) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!inv.study) throw InputError(Problem{"", 0, 0, "", "a calibration needs its file", "tdk dem calibrate CALIBRATION.toml"});
+  if (!inv.study)
+    throw InputError(Problem{"", 0, 0, "", "a calibration needs its file", "tdk dem calibrate CALIBRATION.toml"});
   const sweep::CalibrationPlan plan = sweep::load_calibration(*inv.study, inv.overrides);
   const Capability* cap = find_capability(plan.noun);
   const Verb* v = cap ? find_verb(*cap, plan.verb) : nullptr;
   if (!v || !v->takes_study)
     throw InputError(Problem{plan.file, 0, 0, "calibrate.command",
-                             fmt::format("'{} {}' is not a verb that runs a study", plan.noun, plan.verb), "e.g. \"dem run\""});
+                             fmt::format("'{} {}' is not a verb that runs a study", plan.noun, plan.verb),
+                             "e.g. \"dem run\""});
   sweep::Plan probe;
   probe.noun = plan.noun;
   probe.verb = plan.verb;
@@ -249,13 +251,13 @@ Flag option_switch(std::string name, std::string help) {
   return f;
 }
 
-
 }  // namespace
 
 Verb calibrate_verb() {
   return Verb{.name = "calibrate",
-              .help = "Calibrate a simulation's parameters to measured targets: Plackett-Burman screening, steepest "
-                      "descent, response surface, desirability optimum, verification runs",
+              .help =
+                  "Calibrate a simulation's parameters to measured targets: Plackett-Burman screening, steepest "
+                  "descent, response surface, desirability optimum, verification runs",
               .run = run_calibrate,
               .shared_output = true};
 }
@@ -275,7 +277,9 @@ Capability make_sweep_capability() {
                                    option_switch("retry_failed", "Rerun runs that failed earlier")},
                          .run = run_sweep,
                          .shared_output = true});
-  c.verbs.push_back(Verb{.name = "status", .help = "Runs done, failed and pending, and the time left", .run = run_status,
+  c.verbs.push_back(Verb{.name = "status",
+                         .help = "Runs done, failed and pending, and the time left",
+                         .run = run_status,
                          .shared_output = true});
   c.verbs.push_back(calibrate_verb());
   c.verbs.push_back(Verb{.name = "collect",

@@ -5,13 +5,13 @@
 #include <fmt/format.h>
 
 #include "capabilities.hpp"
-#include "tdk/tray/study.hpp"
 #include "tdk/cam/study.hpp"
 #include "tdk/cam/tray_steps.hpp"
 #include "tdk/core/text.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/io/output.hpp"
 #include "tdk/plot/figure.hpp"
+#include "tdk/tray/study.hpp"
 
 namespace tdk::app {
 namespace {
@@ -29,9 +29,9 @@ Table tray_table(const std::vector<tray::Tray>& trays) {
            "cell_top_mm", "cell_bottom_mm", "depth_mm", "ridge_eq7_deg", "ridge_measured_deg", "source"});
   for (const auto& x : trays)
     t.add_row({x.name, x.label, static_cast<long long>(x.cells), static_cast<long long>(x.rows),
-               static_cast<long long>(x.cols), to_mm(x.length), to_mm(x.width), to_mm(tray::pitch(x, tray::Side::kLong)),
-               to_mm(tray::pitch(x, tray::Side::kShort)), opt_mm(x.cell_top), opt_mm(x.cell_bottom), opt_mm(x.depth),
-               x.has_cell_geometry() ? to_deg(tray::ridge_angle(x)) : NAN,
+               static_cast<long long>(x.cols), to_mm(x.length), to_mm(x.width),
+               to_mm(tray::pitch(x, tray::Side::kLong)), to_mm(tray::pitch(x, tray::Side::kShort)), opt_mm(x.cell_top),
+               opt_mm(x.cell_bottom), opt_mm(x.depth), x.has_cell_geometry() ? to_deg(tray::ridge_angle(x)) : NAN,
                x.ridge_measured ? to_deg(*x.ridge_measured) : NAN, x.source});
   return t;
 }
@@ -58,8 +58,8 @@ VerbResult tray_list(VerbContext& ctx) {
   VerbResult out;
   out.json = {{"capability", "tray list"}, {"trays", t.to_json()}};
   for (const auto& x : trays)
-    out.text += fmt::format("{:<12} {:>4} cells {:>2}×{:<2} {:>5.0f}×{:<4.0f} mm pitch {:6.2f} / {:6.2f} mm{}\n", x.name,
-                            x.cells, x.rows, x.cols, to_mm(x.length), to_mm(x.width),
+    out.text += fmt::format("{:<12} {:>4} cells {:>2}×{:<2} {:>5.0f}×{:<4.0f} mm pitch {:6.2f} / {:6.2f} mm{}\n",
+                            x.name, x.cells, x.rows, x.cols, to_mm(x.length), to_mm(x.width),
                             to_mm(tray::pitch(x, tray::Side::kLong)), to_mm(tray::pitch(x, tray::Side::kShort)),
                             x.has_cell_geometry()
                                 ? fmt::format(", cell {:.0f}/{:.0f}/{:.0f} mm, θ = {:.2f}°", to_mm(*x.cell_top),
@@ -105,22 +105,31 @@ VerbResult tray_steps(VerbContext& ctx) {
   for (const auto& s : r.steps) {
     const double cs = to_mm(s.cam_step), mismatch = to_mm(s.cam_step - s.step);
     t.add_row({s.from, s.to, to_mm(s.pitch_from), to_mm(s.pitch_to), to_mm(s.step), to_mm(s.other_side), cs, mismatch});
-    steps.push_back({{"from", s.from}, {"to", s.to}, {"pitch_step_mm", to_mm(s.step)},
-                     {"other_side_step_mm", to_mm(s.other_side)}, {"cam_step_mm", with_cam ? json(cs) : json(nullptr)},
+    steps.push_back({{"from", s.from},
+                     {"to", s.to},
+                     {"pitch_step_mm", to_mm(s.step)},
+                     {"other_side_step_mm", to_mm(s.other_side)},
+                     {"cam_step_mm", with_cam ? json(cs) : json(nullptr)},
                      {"mismatch_mm", with_cam ? json(mismatch) : json(nullptr)}});
-    out.text += fmt::format("{} → {}: pitch step {:.2f} mm ({} side){}\n", s.from, s.to, to_mm(s.step), side,
-                            with_cam ? fmt::format(", cam gives {:.2f} mm, mismatch {} mm", cs, signed_fixed(mismatch, 2))
-                                     : std::string());
+    out.text += fmt::format(
+        "{} → {}: pitch step {:.2f} mm ({} side){}\n", s.from, s.to, to_mm(s.step), side,
+        with_cam ? fmt::format(", cam gives {:.2f} mm, mismatch {} mm", cs, signed_fixed(mismatch, 2)) : std::string());
   }
   json sized = json::object();
   if (r.sized) {
-    sized = {{"min_spacing_mm", to_mm(r.sized_cam.min_spacing)}, {"lift_mm", to_mm(r.sized_cam.lift)},
-             {"pressure_angle_mean_deg", to_deg(r.sized_pressure_angle)}, {"positions", r.positions.to_json()}};
+    sized = {{"min_spacing_mm", to_mm(r.sized_cam.min_spacing)},
+             {"lift_mm", to_mm(r.sized_cam.lift)},
+             {"pressure_angle_mean_deg", to_deg(r.sized_pressure_angle)},
+             {"positions", r.positions.to_json()}};
     out.text += fmt::format("matching cam: spacing {:.2f} mm at s = 0, lift {:.3f} mm, pressure angle {:.2f}° at r_m\n",
                             to_mm(r.sized_cam.min_spacing), to_mm(r.sized_cam.lift), to_deg(r.sized_pressure_angle));
   }
-  out.json = {{"capability", "tray steps"}, {"side", side}, {"steps", steps}, {"sized_cam", sized},
-              {"checks", r.checks.to_json()}, {"pass", r.checks.all_pass()}};
+  out.json = {{"capability", "tray steps"},
+              {"side", side},
+              {"steps", steps},
+              {"sized_cam", sized},
+              {"checks", r.checks.to_json()},
+              {"pass", r.checks.all_pass()}};
 
   const plot::Figure f = steps_figure(r, side);
   out.section = report::Section("tray_steps", "Pitch steps between trays against the cam");

@@ -8,7 +8,7 @@
 
 namespace tdk::cam {
 
-Material seed001_resin() { return {"polymer resin", 2650e6, 0.41, 1120.0, 67e6}; }    // seed 001, Table 1; [21]
+Material seed001_resin() { return {"polymer resin", 2650e6, 0.41, 1120.0, 67e6}; }          // seed 001, Table 1; [21]
 Material seed001_steel() { return {"304 stainless steel", 2.05e11, 0.30, 7800.0, 137e6}; }  // Table 1; [22]
 
 double effective_modulus(const Material& a, const Material& b) {

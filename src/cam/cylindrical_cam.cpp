@@ -19,9 +19,7 @@ double inner_radius(const CamGeometry& g) { return 0.5 * g.outer_diameter - g.gr
 
 double spacing_for_lift(const CamGeometry& g, double s) { return g.min_spacing + 2.0 * s; }
 double lift_for_spacing(const CamGeometry& g, double spacing) { return 0.5 * (spacing - g.min_spacing); }
-std::pair<double, double> spacing_range(const CamGeometry& g) {
-  return {g.min_spacing, g.min_spacing + 2.0 * g.lift};
-}
+std::pair<double, double> spacing_range(const CamGeometry& g) { return {g.min_spacing, g.min_spacing + 2.0 * g.lift}; }
 
 kinematics::MotionProgram profile(const CamGeometry& g) {
   kinematics::MotionProgram p(0.0);

@@ -66,7 +66,8 @@ const PaperFigure& figure(const std::string& id) {
 std::string agreement(const PaperFigure& f, double computed, const std::string& unit) {
   const double d = computed - f.value;
   const double tol = f.relative ? f.tolerance * std::fabs(f.value) : f.tolerance;
-  const std::string tol_text = f.relative ? fmt::format("{:g} %", 100.0 * f.tolerance) : fmt::format("{:g}{}{}", tol, unit.empty() ? "" : " ", unit);
+  const std::string tol_text = f.relative ? fmt::format("{:g} %", 100.0 * f.tolerance)
+                                          : fmt::format("{:g}{}{}", tol, unit.empty() ? "" : " ", unit);
   const std::string diff = f.relative ? signed_fixed(100.0 * d / std::fabs(f.value), 1) + " %"
                                       : signed_general(d, 3) + (unit.empty() ? "" : " ") + unit;
   if (std::fabs(d) <= tol) return fmt::format("agrees within {} ({}): {}", tol_text, f.why, diff);
@@ -87,8 +88,8 @@ AuditRow compare(const std::string& id, std::string quantity, std::string unit, 
 
 AuditRow derived(std::string id, std::string quantity, std::string unit, double computed, std::string reason,
                  Verdict v = Verdict::kDerived, std::string paper_text = {}) {
-  return {std::move(id), std::move(quantity), std::move(unit), std::nullopt, computed, v, std::move(reason),
-          std::move(paper_text)};
+  return {std::move(id),     std::move(quantity),  std::move(unit), std::nullopt, computed, v,
+          std::move(reason), std::move(paper_text)};
 }
 
 }  // namespace
@@ -144,8 +145,9 @@ Audit seed001_cam_audit(const CamSpec& spec) {
   // Eq. (5) and the pressure angle.
   const double eq5 = to_deg(legacy_pressure_angle_eq5(to_mm(g.lift), to_mm(rm), sigma_deg));
   const double eq5_rad = to_deg(std::atan(to_mm(g.lift) / (to_mm(rm) * std::atan(in.mu))));
-  a.add(compare("cam.pressure_angle_eq5_legacy", fmt::format("eq. (5) as printed, σ = {:.2f} as a bare number", sigma_deg),
-                "deg", eq5, fmt::format("σ in degrees used as a number; with σ in rad eq. (5) gives {:.1f}°", eq5_rad)));
+  a.add(compare("cam.pressure_angle_eq5_legacy",
+                fmt::format("eq. (5) as printed, σ = {:.2f} as a bare number", sigma_deg), "deg", eq5,
+                fmt::format("σ in degrees used as a number; with σ in rad eq. (5) gives {:.1f}°", eq5_rad)));
   const double limit = to_deg(g.pressure_angle_limit);
   a.add(compare("cam.pressure_angle_mean", fmt::format("max pressure angle at r_m ({} law)", law), "deg",
                 to_deg(pk[0].angle),
@@ -157,7 +159,8 @@ Audit seed001_cam_audit(const CamSpec& spec) {
                 fmt::format("r = {:.2f} mm", to_mm(pk[2].radius))));
 
   // Table 2: accelerations and contact stress, with the study's legacy g.
-  const double a_law = kinematics::peaks(g.rise_law).a * g.lift / (g.rise_angle * g.rise_angle) * spec.speed * spec.speed;
+  const double a_law =
+      kinematics::peaks(g.rise_law).a * g.lift / (g.rise_angle * g.rise_angle) * spec.speed * spec.speed;
   const char* cases[] = {"72_50", "128_72", "128_50"};
   const std::string acc_ids[] = {"cam.harmonic_peak_acceleration", "cam.table2_acceleration_128_72",
                                  "cam.table2_acceleration_128_50"};
@@ -176,20 +179,21 @@ Audit seed001_cam_audit(const CamSpec& spec) {
   double line[3];
   for (int i = 0; i < 3; ++i) {
     line[i] = line_contact_stress_legacy(m_legacy * acc[i], g.groove_depth, 0.5 * g.ball_diameter, Es);
-    a.add(compare(fmt::format("cam.table2_stress_{}", cases[i]),
-                  fmt::format("Table 2 contact stress at a = {:g} m/s² (legacy line contact, g = {:g})", acc[i],
-                              spec.legacy_g),
-                  "MPa", line[i] / 1e6, "line contact F = (G/g)·a, b = groove depth, ρ = ball radius; N left out"));
+    a.add(compare(
+        fmt::format("cam.table2_stress_{}", cases[i]),
+        fmt::format("Table 2 contact stress at a = {:g} m/s² (legacy line contact, g = {:g})", acc[i], spec.legacy_g),
+        "MPa", line[i] / 1e6, "line contact F = (G/g)·a, b = groove depth, ρ = ball radius; N left out"));
   }
   const HertzPoint hs = hertz_sphere_on_flat(fp.N, 0.5 * g.ball_diameter, Es);
   a.add(derived("cam.hertz_static", fmt::format("Hertz point contact p₀ at N = {:.3f} N (ball on flat wall)", fp.N),
                 "MPa", hs.p0 / 1e6, fmt::format("E* = {:.0f} MPa", Es / 1e6), Verdict::kModel));
   const HertzPoint hd = hertz_sphere_on_flat(m_legacy * acc[0] + fp.N, 0.5 * g.ball_diameter, Es);
   const double allow = spec.cam_material.allowable;
-  a.add(compare("cam.hertz_table2", fmt::format("Hertz p₀ at F = m·{:g} + N", acc[0]), "MPa", hd.p0 / 1e6,
-                fmt::format("point contact is {:.1f}× the line-contact figure; margin to the {}'s {:.0f} MPa is {:.0f}%",
-                            hd.p0 / line[0], spec.cam_material.name, allow / 1e6, 100.0 * (allow - hd.p0) / allow),
-                Verdict::kModel));
+  a.add(
+      compare("cam.hertz_table2", fmt::format("Hertz p₀ at F = m·{:g} + N", acc[0]), "MPa", hd.p0 / 1e6,
+              fmt::format("point contact is {:.1f}× the line-contact figure; margin to the {}'s {:.0f} MPa is {:.0f}%",
+                          hd.p0 / line[0], spec.cam_material.name, allow / 1e6, 100.0 * (allow - hd.p0) / allow),
+              Verdict::kModel));
 
   // Fig. 6: the velocity at each full-speed start.
   const double v25 = prof.at(angle_for_lift(g, std::min(0.0025, g.lift))).v * spec.speed * 1e3;

@@ -34,14 +34,16 @@ Table schedule_table(const Schedule& s, const CamGeometry& g) {
 
 // Fig. 4 of the seed: seed 001, eq. (1) over x, with its slope.
 plot::Figure profile_figure(const CamSpec& c, const CamRun& r) {
-  plot::Figure f("Groove profile (the cam end-effector paper, eq. 1, Fig. 4)", "cam angle φ (deg)", "follower displacement s (mm)");
+  plot::Figure f("Groove profile (the cam end-effector paper, eq. 1, Fig. 4)", "cam angle φ (deg)",
+                 "follower displacement s (mm)");
   std::vector<double> x, y;
   for (std::size_t i = 0; i < r.curves.phi.size(); ++i) {
     x.push_back(to_deg(r.curves.phi[i]));
     y.push_back(to_mm(r.curves.s[i]));
   }
-  f.line(x, y, fmt::format("s(φ), {} rise / {} return", kinematics::to_string(c.geometry.rise_law),
-                           kinematics::to_string(c.geometry.return_law)));
+  f.line(x, y,
+         fmt::format("s(φ), {} rise / {} return", kinematics::to_string(c.geometry.rise_law),
+                     kinematics::to_string(c.geometry.return_law)));
   // The follower positions the schedules start and end at, each marked once with its spacing.
   std::vector<double> px, py;
   for (const auto& s : r.schedules)
@@ -92,8 +94,8 @@ plot::Figure pressure_figure(const CamSpec& c, const CamRun& r) {
   f.line(x, ai, fmt::format("groove bottom r = {:.2f} mm", to_mm(r.alpha[2].radius)));
   f.line(x, am, fmt::format("mean r_m = {:.2f} mm", to_mm(r.alpha[0].radius)));
   f.line(x, ao, fmt::format("outer r = {:.2f} mm", to_mm(r.alpha[1].radius)));
-  f.hline(to_deg(c.geometry.pressure_angle_limit), fmt::format("limit [φ] = {:.0f}°", to_deg(c.geometry.pressure_angle_limit)),
-          plot::Style::limit());
+  f.hline(to_deg(c.geometry.pressure_angle_limit),
+          fmt::format("limit [φ] = {:.0f}°", to_deg(c.geometry.pressure_angle_limit)), plot::Style::limit());
   f.xmin = 0;
   f.xmax = 360;
   f.ymin = 0;
@@ -104,7 +106,8 @@ plot::Figure pressure_figure(const CamSpec& c, const CamRun& r) {
 
 // Fig. 6 of the seed: follower displacement and velocity against time, every schedule.
 std::pair<plot::Figure, plot::Figure> schedule_figures(const CamRun& r) {
-  plot::Figure fs("Follower displacement (cf. the cam end-effector paper, Fig. 6)", "time t (s)", "follower displacement s (mm)");
+  plot::Figure fs("Follower displacement (cf. the cam end-effector paper, Fig. 6)", "time t (s)",
+                  "follower displacement s (mm)");
   plot::Figure fv("Follower velocity: jumps at every full-speed start and stop", "time t (s)",
                   "follower velocity v (mm/s)");
   for (const auto& s : r.schedules) {
@@ -151,7 +154,8 @@ Table forces_table(const CamSpec& c, const CamRun& r) {
       c.slope_mode == SlopeAngle::kArctan ? "arctan of the slope" : "legacy_arcsin (the paper's 38.7°)");
   row("acceleration of the carried mass", r.acceleration, "m/s²", r.acceleration_source);
   row("rail friction μ′G", r.forces.rail_friction, "N", "eq. (2)");
-  row("inertia (G/g)·a", r.forces.inertia, "N", c.inertia ? "included (not in the paper)" : "left out (forces.inertia = false)");
+  row("inertia (G/g)·a", r.forces.inertia, "N",
+      c.inertia ? "included (not in the paper)" : "left out (forces.inertia = false)");
   row("normal force N", r.forces.N, "N", "eq. (3)");
   row("friction μN", r.forces.f, "N", "eq. (2)");
   row("tangential force T", r.forces.T, "N", "eq. (3)");
@@ -173,7 +177,8 @@ Table schedules_table(const CamRun& r) {
            "peak_v_mm_per_s", "peak_a_m_per_s2", "v_jump_mm_per_s"});
   for (const auto& s : r.schedules)
     t.add_row({s.spec.name, to_mm(s.spec.from_spacing), to_mm(s.spec.to_spacing), to_mm(s.s_from), to_mm(s.s_to),
-               to_deg(s.phi_from), to_deg(s.phi_to), s.move_time, to_mm(s.peaks.v), s.peaks.a, to_mm(s.max_velocity_jump)});
+               to_deg(s.phi_from), to_deg(s.phi_to), s.move_time, to_mm(s.peaks.v), s.peaks.a,
+               to_mm(s.max_velocity_jump)});
   return t;
 }
 
@@ -201,8 +206,8 @@ report::Section cam_section(const CamSpec& c, const CamRun& r, const CamFigures&
   report::Section sec(schedule_only ? "cam_schedule" : "cam_run",
                       schedule_only ? "Spacing schedules" : "Cylindrical cam: geometry, schedules, forces and stress");
   sec.headline({{"mean radius", fmt::format("{:.2f} mm", to_mm(mean_radius(g)))},
-                {"max pressure angle at r_m", fmt::format("{:.2f}° (limit {:.0f}°)", to_deg(r.alpha[0].angle),
-                                                         to_deg(g.pressure_angle_limit))}});
+                {"max pressure angle at r_m",
+                 fmt::format("{:.2f}° (limit {:.0f}°)", to_deg(r.alpha[0].angle), to_deg(g.pressure_angle_limit))}});
   if (!schedule_only) {
     sec.figure(f.profile, "Groove profile s(φ) of eq. (1), with the schedules' start and end points");
     sec.figure(f.developed, "The groove developed flat at the mean radius (also in groove.dxf)");
@@ -213,14 +218,16 @@ report::Section cam_section(const CamSpec& c, const CamRun& r, const CamFigures&
     sec.figure(f.velocity, "Follower velocity: the drive starts and stops at full speed, so v jumps");
     sec.table(schedules_table(r), "Schedules: follower positions, cam angles φ, times and velocity jumps", 5);
   }
-  if (!schedule_only) sec.table(forces_table(c, r), "Forces, torque and contact stress (eq. 2–4; Hertz point contact)", 5);
+  if (!schedule_only)
+    sec.table(forces_table(c, r), "Forces, torque and contact stress (eq. 2–4; Hertz point contact)", 5);
   sec.checks(r.checks, "Design limits");
   return sec;
 }
 
 void cam_files(const CamSpec& c, const CamRun& r, const CamFigures& f, bool schedule_only, io::Sink& o) {
   for (std::size_t i = 0; i < r.schedules.size(); ++i)
-    o.csv(fmt::format("schedule_{}.csv", schedule_slug(r.schedules[i].spec.name, i)), schedule_table(r.schedules[i], c.geometry));
+    o.csv(fmt::format("schedule_{}.csv", schedule_slug(r.schedules[i].spec.name, i)),
+          schedule_table(r.schedules[i], c.geometry));
   if (!r.schedules.empty()) {
     o.svg("schedule_displacement.svg", f.displacement);
     o.svg("schedule_velocity.svg", f.velocity);

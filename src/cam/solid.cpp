@@ -13,8 +13,6 @@
 namespace tdk::cam {
 namespace {
 
-
-
 // A developed wall (x = arc length at the mean radius, y = axial) as z(θ), θ = x / r_m, sampled at
 // `stations` equal angles by periodic linear interpolation.
 std::vector<double> wall_at(const std::vector<double>& x, const std::vector<double>& y, double rm, int stations) {
@@ -53,9 +51,9 @@ Barrel barrel_solid(const CamGeometry& g, const BarrelSpec& b) {
   const double ro = outer_radius(g), ri = inner_radius(g), rb = 0.5 * b.bore_diameter, rm = mean_radius(g);
   if (!(rb > 0.0) || !(rb < ri))
     throw InputError(tdk::Problem{"", 0, 0, "bore_diameter_mm",
-                             fmt::format("a bore of {:.2f} mm does not fit inside the groove bottom (Ø{:.2f} mm)",
-                                         b.bore_diameter * 1e3, 2e3 * ri),
-                             "give a bore between 0 and the groove bottom's diameter"});
+                                  fmt::format("a bore of {:.2f} mm does not fit inside the groove bottom (Ø{:.2f} mm)",
+                                              b.bore_diameter * 1e3, 2e3 * ri),
+                                  "give a bore between 0 and the groove bottom's diameter"});
   const GrooveCurves cv = groove_curves(g, static_cast<std::size_t>(b.samples));
   const int n = b.stations;
   const std::vector<double> lo = wall_at(cv.wall_x_lo, cv.wall_y_lo, rm, n);

@@ -38,12 +38,14 @@ CamGeometry parse_geometry(io::Section s) {
       s.quantity("pressure_angle_limit_deg", u::deg, g.pressure_angle_limit, Bounds::open(0.0, 0.5 * u::kPi));
   // Checks across keys.
   if (g.groove_depth >= 0.5 * g.outer_diameter)
-    s.problem("groove_depth_mm", fmt::format("groove depth {:.4g} mm reaches the cam axis (D/2 = {:.4g} mm)",
-                                             u::to_mm(g.groove_depth), u::to_mm(0.5 * g.outer_diameter)),
+    s.problem("groove_depth_mm",
+              fmt::format("groove depth {:.4g} mm reaches the cam axis (D/2 = {:.4g} mm)", u::to_mm(g.groove_depth),
+                          u::to_mm(0.5 * g.outer_diameter)),
               "a groove must be shallower than the cam radius");
   if (g.ball_diameter > g.groove_width + 1e-12)
-    s.problem("ball_diameter_mm", fmt::format("ball Ø{:.4g} mm does not fit the {:.4g} mm groove",
-                                              u::to_mm(g.ball_diameter), u::to_mm(g.groove_width)),
+    s.problem("ball_diameter_mm",
+              fmt::format("ball Ø{:.4g} mm does not fit the {:.4g} mm groove", u::to_mm(g.ball_diameter),
+                          u::to_mm(g.groove_width)),
               "groove_width_mm must be at least the ball diameter");
   return g;
 }
@@ -85,8 +87,10 @@ std::optional<double> parse_end(io::Section s, const std::string& end, const std
 std::string schedule_slug(const std::string& name, std::size_t k) {
   std::string out;
   for (char ch : name) {
-    if (std::isalnum(static_cast<unsigned char>(ch))) out += ch;
-    else if (!out.empty() && out.back() != '_') out += '_';
+    if (std::isalnum(static_cast<unsigned char>(ch)))
+      out += ch;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
   }
   while (!out.empty() && out.back() == '_') out.pop_back();
   return out.empty() ? fmt::format("schedule_{}", k + 1) : out;
@@ -103,7 +107,8 @@ CamSpec parse_spec(io::Study& st) {
   io::Section d = root.section("drive");
   c.speed = d.quantity("speed_r_per_min", u::r_per_min, c.speed, Bounds::positive());
   c.safety_factor = d.number("safety_factor", c.safety_factor, Bounds::closed(1.0, 100.0));
-  if (d.has("motor_torque_N_mm")) c.motor_torque = d.quantity("motor_torque_N_mm", u::N_mm, std::nullopt, Bounds::positive());
+  if (d.has("motor_torque_N_mm"))
+    c.motor_torque = d.quantity("motor_torque_N_mm", u::N_mm, std::nullopt, Bounds::positive());
   if (d.has("start_ramp_s")) c.start_ramp = d.quantity("start_ramp_s", u::s, std::nullopt, Bounds::positive());
   c.legacy_torque = d.choice("torque", {"moment", "legacy_2TD"}, "moment") == "legacy_2TD";
 
@@ -154,8 +159,9 @@ CamSpec parse_spec(io::Study& st) {
     // Each schedule writes schedule_<slug of its name>.csv: two names with one slug would overwrite.
     for (std::size_t j = 0; j < c.schedules.size(); ++j)
       if (schedule_slug(c.schedules[j].name, j) == schedule_slug(sp.name, c.schedules.size()))
-        s.problem("name", fmt::format("schedules {} and {} would both write schedule_{}.csv", j + 1,
-                                      c.schedules.size() + 1, schedule_slug(sp.name, c.schedules.size())),
+        s.problem("name",
+                  fmt::format("schedules {} and {} would both write schedule_{}.csv", j + 1, c.schedules.size() + 1,
+                              schedule_slug(sp.name, c.schedules.size())),
                   "give the schedules names that differ in their letters or digits");
     c.schedules.push_back(sp);
     c.schedule_origin.push_back(origin);
@@ -179,8 +185,8 @@ CamRun run(const CamSpec& c) {
     double jump = 0.0;
     for (const auto& s : r.schedules) jump = std::max(jump, s.max_velocity_jump);
     r.acceleration = jump / *c.start_ramp;
-    r.acceleration_source = fmt::format("largest velocity jump {:.3f} mm/s over the start ramp {:.4g} s",
-                                        jump * 1e3, *c.start_ramp);
+    r.acceleration_source =
+        fmt::format("largest velocity jump {:.3f} mm/s over the start ramp {:.4g} s", jump * 1e3, *c.start_ramp);
   } else {
     for (const auto& s : r.schedules) r.acceleration = std::max(r.acceleration, s.peaks.a);
     if (r.schedules.empty())
@@ -192,8 +198,7 @@ CamRun run(const CamSpec& c) {
   r.slope = std::tan(r.alpha[0].angle);
   ForceInputs fi = c.forces;
   fi.acceleration = c.inertia ? r.acceleration : 0.0;
-  r.forces = cam_forces(slope_angle(r.slope, c.slope_mode), fi, g.grooves, mean_radius(g),
-                             g.outer_diameter);
+  r.forces = cam_forces(slope_angle(r.slope, c.slope_mode), fi, g.grooves, mean_radius(g), g.outer_diameter);
 
   // Contact stress on the groove wall.
   const double Es = effective_modulus(c.cam_material, c.ball_material);
@@ -201,10 +206,12 @@ CamRun run(const CamSpec& c) {
   // A self-locking groove cannot drive the follower: N is infinite and so is every contact stress
   // (never a stress computed from a stand-in force).
   const double inf = std::numeric_limits<double>::infinity();
-  if (std::isfinite(r.contact_force)) r.hertz = hertz_sphere_on_flat(r.contact_force, 0.5 * g.ball_diameter, Es);
-  else r.hertz = {.a = inf, .p0 = inf, .delta = inf};
+  if (std::isfinite(r.contact_force))
+    r.hertz = hertz_sphere_on_flat(r.contact_force, 0.5 * g.ball_diameter, Es);
+  else
+    r.hertz = {.a = inf, .p0 = inf, .delta = inf};
   r.line_stress = line_contact_stress_legacy(c.forces.weight / c.legacy_g * r.acceleration, g.groove_depth,
-                                                  0.5 * g.ball_diameter, Es);
+                                             0.5 * g.ball_diameter, Es);
   r.stress = r.forces.self_locking ? inf : c.contact == ContactModel::kHertzPoint ? r.hertz.p0 : r.line_stress;
 
   // Drive.
@@ -226,17 +233,19 @@ CamRun run(const CamSpec& c) {
                                           sigma_deg, to_deg(r.alpha[0].angle))));
       continue;
     }
-    r.checks.add(make_check(ids[i], fmt::format("max pressure angle at the {} ≤ [φ]", where[i]), "deg",
-                            to_deg(r.alpha[i].angle), -INFINITY, to_deg(g.pressure_angle_limit),
-                            fmt::format("r = {:.2f} mm, at φ = {:.1f}°", to_mm(r.alpha[i].radius), to_deg(r.alpha[i].phi))));
+    r.checks.add(
+        make_check(ids[i], fmt::format("max pressure angle at the {} ≤ [φ]", where[i]), "deg", to_deg(r.alpha[i].angle),
+                   -INFINITY, to_deg(g.pressure_angle_limit),
+                   fmt::format("r = {:.2f} mm, at φ = {:.1f}°", to_mm(r.alpha[i].radius), to_deg(r.alpha[i].phi))));
   }
   r.checks.add(make_check("cam.not_self_locking", "cos γ − μ sin γ > 0 (the groove can drive the follower)", "",
                           std::cos(r.forces.gamma) - c.forces.mu * std::sin(r.forces.gamma), 0.0, INFINITY, "eq. (3)"));
   const std::string model = c.contact == ContactModel::kHertzPoint ? "Hertz point contact" : "legacy line contact";
   for (const Material* m : {&c.cam_material, &c.ball_material}) {
-    const std::string note = r.forces.self_locking
-                                 ? std::string("self-locking: the groove cannot drive the follower (N infinite)")
-                                 : fmt::format("margin {:.0f}% of the allowable", 100.0 * (m->allowable - r.stress) / m->allowable);
+    const std::string note =
+        r.forces.self_locking
+            ? std::string("self-locking: the groove cannot drive the follower (N infinite)")
+            : fmt::format("margin {:.0f}% of the allowable", 100.0 * (m->allowable - r.stress) / m->allowable);
     r.checks.add(make_check(m == &c.cam_material ? "contact.cam_material" : "contact.ball_material",
                             fmt::format("contact stress ≤ allowable of {} ({})", m->name, model), "MPa", r.stress / 1e6,
                             -INFINITY, m->allowable / 1e6, note));
@@ -247,13 +256,15 @@ CamRun run(const CamSpec& c) {
   return r;
 }
 
-
 namespace {
 
 nlohmann::json schedule_json(const Schedule& s, const std::string& origin) {
   nlohmann::json joints = nlohmann::json::array();
   for (const auto& j : s.joints)
-    joints.push_back({{"t_s", j.x}, {"ds_mm", to_mm(j.ds)}, {"dv_mm_per_s", to_mm(j.dv)}, {"da_m_per_s2", j.da},
+    joints.push_back({{"t_s", j.x},
+                      {"ds_mm", to_mm(j.ds)},
+                      {"dv_mm_per_s", to_mm(j.dv)},
+                      {"da_m_per_s2", j.da},
                       {"continuity", j.continuity}});
   return {{"name", s.spec.name},
           {"origin", origin},
@@ -277,39 +288,47 @@ nlohmann::json schedule_json(const Schedule& s, const std::string& origin) {
 nlohmann::json to_json(const CamSpec& c, const CamRun& r, bool forces) {
   const auto& g = c.geometry;
   nlohmann::json sched = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.schedules.size(); ++i) sched.push_back(schedule_json(r.schedules[i], c.schedule_origin[i]));
+  for (std::size_t i = 0; i < r.schedules.size(); ++i)
+    sched.push_back(schedule_json(r.schedules[i], c.schedule_origin[i]));
   nlohmann::json j = {{"geometry",
-               {{"outer_diameter_mm", to_mm(g.outer_diameter)}, {"groove_depth_mm", to_mm(g.groove_depth)},
-                {"groove_width_mm", to_mm(g.groove_width)}, {"grooves", g.grooves}, {"lift_mm", to_mm(g.lift)},
-                {"rise_angle_deg", to_deg(g.rise_angle)}, {"rise_law", kinematics::to_string(g.rise_law)},
-                {"return_law", kinematics::to_string(g.return_law)}, {"mean_radius_mm", to_mm(mean_radius(g))},
-                {"spacing_range_mm", {to_mm(spacing_range(g).first), to_mm(spacing_range(g).second)}}}},
-              {"pressure_angle_deg",
-               {{"mean", to_deg(r.alpha[0].angle)}, {"outer", to_deg(r.alpha[1].angle)},
-                {"inner", to_deg(r.alpha[2].angle)}, {"limit", to_deg(g.pressure_angle_limit)}}},
-              {"schedules", sched}};
+                       {{"outer_diameter_mm", to_mm(g.outer_diameter)},
+                        {"groove_depth_mm", to_mm(g.groove_depth)},
+                        {"groove_width_mm", to_mm(g.groove_width)},
+                        {"grooves", g.grooves},
+                        {"lift_mm", to_mm(g.lift)},
+                        {"rise_angle_deg", to_deg(g.rise_angle)},
+                        {"rise_law", kinematics::to_string(g.rise_law)},
+                        {"return_law", kinematics::to_string(g.return_law)},
+                        {"mean_radius_mm", to_mm(mean_radius(g))},
+                        {"spacing_range_mm", {to_mm(spacing_range(g).first), to_mm(spacing_range(g).second)}}}},
+                      {"pressure_angle_deg",
+                       {{"mean", to_deg(r.alpha[0].angle)},
+                        {"outer", to_deg(r.alpha[1].angle)},
+                        {"inner", to_deg(r.alpha[2].angle)},
+                        {"limit", to_deg(g.pressure_angle_limit)}}},
+                      {"schedules", sched}};
   if (forces) {
     j["forces"] = {{"slope", r.slope},
-                          {"gamma_deg", to_deg(r.forces.gamma)},
-                          {"acceleration_m_per_s2", r.acceleration},
-                          {"rail_friction_N", r.forces.rail_friction},
-                          {"inertia_N", r.forces.inertia},
-                          {"normal_force_N", r.forces.N},
-                          {"tangential_force_N", r.forces.T},
-                          {"torque_N_mm", r.forces.torque * 1e3},
-                          {"torque_legacy_2TD_N_mm", r.forces.torque_legacy_2TD * 1e3},
-                          {"self_locking", r.forces.self_locking}};
+                   {"gamma_deg", to_deg(r.forces.gamma)},
+                   {"acceleration_m_per_s2", r.acceleration},
+                   {"rail_friction_N", r.forces.rail_friction},
+                   {"inertia_N", r.forces.inertia},
+                   {"normal_force_N", r.forces.N},
+                   {"tangential_force_N", r.forces.T},
+                   {"torque_N_mm", r.forces.torque * 1e3},
+                   {"torque_legacy_2TD_N_mm", r.forces.torque_legacy_2TD * 1e3},
+                   {"self_locking", r.forces.self_locking}};
     j["contact"] = {{"model", c.contact == ContactModel::kHertzPoint ? "hertz_point" : "legacy_line"},
-                           {"force_N", r.contact_force},
-                           {"effective_modulus_MPa", effective_modulus(c.cam_material, c.ball_material) / 1e6},
-                           {"hertz_p0_MPa", r.hertz.p0 / 1e6},
-                           {"hertz_radius_mm", to_mm(r.hertz.a)},
-                           {"legacy_line_MPa", r.line_stress / 1e6},
-                           {"stress_MPa", r.stress / 1e6}};
+                    {"force_N", r.contact_force},
+                    {"effective_modulus_MPa", effective_modulus(c.cam_material, c.ball_material) / 1e6},
+                    {"hertz_p0_MPa", r.hertz.p0 / 1e6},
+                    {"hertz_radius_mm", to_mm(r.hertz.a)},
+                    {"legacy_line_MPa", r.line_stress / 1e6},
+                    {"stress_MPa", r.stress / 1e6}};
     j["drive"] = {{"torque_required_N_mm", r.drive.torque_required * 1e3},
-                         {"speed_r_per_min", r.drive.speed / u::r_per_min.to_si},
-                         {"power_W", r.drive.power},
-                         {"safety_factor", r.drive.safety_factor}};
+                  {"speed_r_per_min", r.drive.speed / u::r_per_min.to_si},
+                  {"power_W", r.drive.power},
+                  {"safety_factor", r.drive.safety_factor}};
   }
   j["checks"] = r.checks.to_json();
   j["pass"] = r.checks.all_pass();
@@ -327,15 +346,17 @@ std::string summary_text(const CamSpec& c, const CamRun& r, bool forces) {
                    to_deg(r.alpha[0].angle), to_deg(r.alpha[1].angle), to_deg(r.alpha[2].angle),
                    to_deg(g.pressure_angle_limit));
   for (const auto& s : r.schedules)
-    t += fmt::format("{}: s {:.3f} → {:.3f} mm, φ {:.2f}° → {:.2f}°, move {:.3f} s, peak v {:.3f} mm/s, "
-                     "a {:.4f} m/s², velocity jump {:.2f} mm/s\n",
-                     s.spec.name, to_mm(s.s_from), to_mm(s.s_to), to_deg(s.phi_from), to_deg(s.phi_to), s.move_time,
-                     to_mm(s.peaks.v), s.peaks.a, to_mm(s.max_velocity_jump));
+    t += fmt::format(
+        "{}: s {:.3f} → {:.3f} mm, φ {:.2f}° → {:.2f}°, move {:.3f} s, peak v {:.3f} mm/s, "
+        "a {:.4f} m/s², velocity jump {:.2f} mm/s\n",
+        s.spec.name, to_mm(s.s_from), to_mm(s.s_to), to_deg(s.phi_from), to_deg(s.phi_to), s.move_time,
+        to_mm(s.peaks.v), s.peaks.a, to_mm(s.max_velocity_jump));
   if (forces)
-    t += fmt::format("γ = {:.2f}°, N = {:.4f} N, T = {:.4f} N, torque {:.3f} N·mm (2TD legacy {:.2f}), p₀ = {:.2f} MPa, "
-                     "drive {:.3f} N·mm\n",
-                     to_deg(r.forces.gamma), r.forces.N, r.forces.T, r.forces.torque * 1e3,
-                     r.forces.torque_legacy_2TD * 1e3, r.hertz.p0 / 1e6, r.drive.torque_required * 1e3);
+    t += fmt::format(
+        "γ = {:.2f}°, N = {:.4f} N, T = {:.4f} N, torque {:.3f} N·mm (2TD legacy {:.2f}), p₀ = {:.2f} MPa, "
+        "drive {:.3f} N·mm\n",
+        to_deg(r.forces.gamma), r.forces.N, r.forces.T, r.forces.torque * 1e3, r.forces.torque_legacy_2TD * 1e3,
+        r.hertz.p0 / 1e6, r.drive.torque_required * 1e3);
   t += r.checks.brief();
 
   return t;

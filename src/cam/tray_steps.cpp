@@ -25,10 +25,11 @@ TrayStepsSpec parse_tray_steps(io::Study& st) {
   const auto from = s.strings("from");
   const auto to = s.strings("to");
   sp.side = s.choice("side", {"long", "short"}, tray::to_string(sp.side)) == std::string("short") ? tray::Side::kShort
-                                                                                                : tray::Side::kLong;
+                                                                                                  : tray::Side::kLong;
   if (s.has("cam_spacing_steps_mm")) sp.cam_steps = s.quantities("cam_spacing_steps_mm", u::mm);
   sp.tolerance = s.quantity("mismatch_tolerance_mm", u::mm, sp.tolerance, io::Bounds::non_negative());
-  if (from.size() != to.size()) s.problem("to", fmt::format("{} 'from' trays but {} 'to' trays", from.size(), to.size()));
+  if (from.size() != to.size())
+    s.problem("to", fmt::format("{} 'from' trays but {} 'to' trays", from.size(), to.size()));
   if (!sp.cam_steps.empty() && sp.cam_steps.size() != from.size())
     s.problem("cam_spacing_steps_mm", fmt::format("{} steps for {} tray pairs", sp.cam_steps.size(), from.size()));
   for (std::size_t i = 0; i < std::min(from.size(), to.size()); ++i) {
@@ -62,10 +63,10 @@ void size_cam(const TrayStepsSpec& sp, TrayStepsResult& r) {
       r.positions.add_row({name, to_mm(p), to_mm(sl), to_deg(angle_for_lift(r.sized_cam, sl))});
     }
   r.sized_pressure_angle = pressure_angle_peaks(r.sized_cam)[0].angle;
-  r.checks.add(make_check("tray.sized_cam_pressure_angle", "sized cam: max pressure angle at r_m ≤ [φ]", "deg",
-                          to_deg(r.sized_pressure_angle), -INFINITY, to_deg(r.sized_cam.pressure_angle_limit),
-                          fmt::format("lift {:.3f} mm on r_m = {:.2f} mm", to_mm(r.sized_cam.lift),
-                                      to_mm(mean_radius(r.sized_cam)))));
+  r.checks.add(make_check(
+      "tray.sized_cam_pressure_angle", "sized cam: max pressure angle at r_m ≤ [φ]", "deg",
+      to_deg(r.sized_pressure_angle), -INFINITY, to_deg(r.sized_cam.pressure_angle_limit),
+      fmt::format("lift {:.3f} mm on r_m = {:.2f} mm", to_mm(r.sized_cam.lift), to_mm(mean_radius(r.sized_cam)))));
 }
 
 }  // namespace
@@ -77,8 +78,13 @@ TrayStepsResult run_tray_steps(const TrayStepsSpec& sp) {
     const tray::Tray& a = *tray::find_tray(sp.pairs[i].first, sp.user);
     const tray::Tray& b = *tray::find_tray(sp.pairs[i].second, sp.user);
     const auto ps = tray::pitch_step(a, b);
-    TrayStep s{ps.from, ps.to, tray::pitch(a, sp.side), tray::pitch(b, sp.side), long_side ? ps.step_long : ps.step_short,
-               long_side ? ps.step_short : ps.step_long, sp.cam_steps.empty() ? NAN : sp.cam_steps[i]};
+    TrayStep s{ps.from,
+               ps.to,
+               tray::pitch(a, sp.side),
+               tray::pitch(b, sp.side),
+               long_side ? ps.step_long : ps.step_short,
+               long_side ? ps.step_short : ps.step_long,
+               sp.cam_steps.empty() ? NAN : sp.cam_steps[i]};
     if (!sp.cam_steps.empty())
       r.checks.add(make_check(fmt::format("tray.step_{}_{}", s.from, s.to),
                               fmt::format("cam spacing step {} → {} matches the pitch step", s.from, s.to), "mm",

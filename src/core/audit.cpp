@@ -20,9 +20,7 @@ const char* to_string(Verdict v) {
   return "unknown";
 }
 
-double AuditRow::difference() const {
-  return paper ? computed - *paper : std::numeric_limits<double>::quiet_NaN();
-}
+double AuditRow::difference() const { return paper ? computed - *paper : std::numeric_limits<double>::quiet_NaN(); }
 
 double AuditRow::difference_percent() const {
   if (!paper || *paper == 0.0) return std::numeric_limits<double>::quiet_NaN();
@@ -94,8 +92,8 @@ std::string Audit::to_text() const {
   for (const auto& r : rows) {
     std::string paper = r.paper ? fmt::format("{:.6g}", *r.paper) : (r.paper_text.empty() ? "-" : r.paper_text);
     std::string diff = r.paper ? signed_general(r.difference(), 4) : "";
-    s += fmt::format("  {:<44} {:>10} {:>12.6g} {:>10} {:<6} {:<8} {}\n", r.quantity, paper, r.computed, diff,
-                     r.unit, to_string(r.verdict), r.reason);
+    s += fmt::format("  {:<44} {:>10} {:>12.6g} {:>10} {:<6} {:<8} {}\n", r.quantity, paper, r.computed, diff, r.unit,
+                     to_string(r.verdict), r.reason);
   }
   return s;
 }

@@ -54,8 +54,14 @@ nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlo
 nlohmann::json CheckList::to_json() const {
   nlohmann::json arr = nlohmann::json::array();
   for (const auto& c : checks) {
-    arr.push_back({{"id", c.id}, {"requirement", c.name}, {"unit", c.unit}, {"value", num(c.value)},
-                   {"lower", num(c.lower)}, {"upper", num(c.upper)}, {"pass", c.pass}, {"margin", num(c.margin)},
+    arr.push_back({{"id", c.id},
+                   {"requirement", c.name},
+                   {"unit", c.unit},
+                   {"value", num(c.value)},
+                   {"lower", num(c.lower)},
+                   {"upper", num(c.upper)},
+                   {"pass", c.pass},
+                   {"margin", num(c.margin)},
                    {"note", c.note}});
   }
   return arr;
@@ -64,8 +70,8 @@ nlohmann::json CheckList::to_json() const {
 Table CheckList::to_table() const {
   Table t({"id", "requirement", "unit", "value", "lower", "upper", "pass", "margin", "note"});
   for (const auto& c : checks)
-    t.add_row({c.id, c.name, c.unit, c.value, c.lower, c.upper, std::string(c.pass ? "pass" : "FAIL"), c.margin,
-               c.note});
+    t.add_row(
+        {c.id, c.name, c.unit, c.value, c.lower, c.upper, std::string(c.pass ? "pass" : "FAIL"), c.margin, c.note});
   return t;
 }
 

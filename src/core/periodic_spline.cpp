@@ -79,8 +79,7 @@ PeriodicSpline::Interval PeriodicSpline::interval(double t) const {
 double PeriodicSpline::value(double t) const {
   const Interval i = interval(t);
   const double a = i.a, b = i.b, w = i.w;
-  const double v =
-      a * y_[i.k] + b * y_[i.kp] + ((a * a * a - a) * m_[i.k] + (b * b * b - b) * m_[i.kp]) * w * w / 6.0;
+  const double v = a * y_[i.k] + b * y_[i.kp] + ((a * a * a - a) * m_[i.k] + (b * b * b - b) * m_[i.kp]) * w * w / 6.0;
   return v + increment_ / period_ * (t_[i.k] + i.x) + i.turns * increment_;
 }
 

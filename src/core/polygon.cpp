@@ -56,9 +56,8 @@ class EarClipper {
     for (std::uint32_t s : hole_start) rightmost.push_back(rightmost_of(s));
     std::vector<std::size_t> order(holes.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return n_[rightmost[a]].p[0] > n_[rightmost[b]].p[0];
-    });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return n_[rightmost[a]].p[0] > n_[rightmost[b]].p[0]; });
     for (std::size_t k : order) bridge(rightmost[k]);
     build_grid();
   }
@@ -85,9 +84,10 @@ class EarClipper {
       ear = c;
       if (ear == stop) {
         if (degenerate)
-          throw RuntimeError(fmt::format("triangulate: no ear among the {} vertices left; the rings are not a "
-                                         "simple polygon with holes inside",
-                                         left));
+          throw RuntimeError(
+              fmt::format("triangulate: no ear among the {} vertices left; the rings are not a "
+                          "simple polygon with holes inside",
+                          left));
         degenerate = true;
       }
     }
@@ -225,7 +225,8 @@ class EarClipper {
     const int y0 = cy(std::min({pa[1], pb[1], pc[1]})), y1 = cy(std::max({pa[1], pb[1], pc[1]}));
     for (int j = y0; j <= y1; ++j)
       for (int i = x0; i <= x1; ++i)
-        for (std::uint32_t q : cells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i)]) {
+        for (std::uint32_t q :
+             cells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i)]) {
           const Node& v = n_[q];
           if (v.removed || q == a || q == b || q == c) continue;
           if (v.p == pa || v.p == pb || v.p == pc) continue;

@@ -44,8 +44,10 @@ nlohmann::json Table::to_json() const {
           [&](const auto& v) {
             using T = std::decay_t<decltype(v)>;
             if constexpr (std::is_same_v<T, double>) {
-              if (std::isfinite(v)) o[columns_[i]] = v;
-              else o[columns_[i]] = nullptr;
+              if (std::isfinite(v))
+                o[columns_[i]] = v;
+              else
+                o[columns_[i]] = nullptr;
             } else {
               o[columns_[i]] = v;
             }

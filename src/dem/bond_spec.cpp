@@ -29,7 +29,8 @@ bool add_bond(DemSpec& d, PairSet& seen, std::uint32_t i, std::uint32_t j) {
 }
 
 std::string pair_text(const Model& m, int a, int b) {
-  return fmt::format("'{}' and '{}'", m.materials[static_cast<std::size_t>(a)].name, m.materials[static_cast<std::size_t>(b)].name);
+  return fmt::format("'{}' and '{}'", m.materials[static_cast<std::size_t>(a)].name,
+                     m.materials[static_cast<std::size_t>(b)].name);
 }
 
 // ---- [[dem.bond_pair]]: the bond material of a pair of particle materials ----
@@ -42,7 +43,8 @@ void parse_bond_pairs(io::Section& s, const std::map<std::string, int>& mats, Mo
     BondMaterial mat;
     // Potyondy & Cundall 2004: bond moduli, radius multiplier lambda, strengths sigma_c and tau_c.
     mat.youngs_modulus = bs.quantity("youngs_modulus_MPa", units::MPa, std::nullopt, io::Bounds::positive());
-    mat.shear_modulus = bs.quantity("shear_modulus_MPa", units::MPa, mat.youngs_modulus / 2.6, io::Bounds::positive());  // nu = 0.3
+    mat.shear_modulus =
+        bs.quantity("shear_modulus_MPa", units::MPa, mat.youngs_modulus / 2.6, io::Bounds::positive());  // nu = 0.3
     mat.radius_multiplier = bs.number("radius_multiplier", 1.0, io::Bounds::positive());
     constexpr double kNone = std::numeric_limits<double>::infinity();
     mat.tensile_strength = bs.quantity("tensile_strength_MPa", units::MPa, kNone, io::Bounds::positive());
@@ -63,7 +65,8 @@ void parse_bond_pairs(io::Section& s, const std::map<std::string, int>& mats, Mo
 }
 
 // ---- [[dem.chain]]: spheres along a polyline, bonded in sequence (a root or a fibre) ----
-void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string, int>& mats, DemSpec& d, PairSet& seen) {
+void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string, int>& mats, DemSpec& d,
+                 PairSet& seen) {
   Model& m = d.model;
   const std::string name = cs.string("name", fmt::format("chain{}", index));
   const int mat = material_index(cs, "material", cs.string("material"), mats);
@@ -74,7 +77,8 @@ void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string,
   const bool bonded = cs.boolean("bond", true);
   const bool clamp_first = cs.boolean("clamp_first", false);
   const bool drive_last = cs.has("last_velocity_mm_per_s");
-  const Vec3 v_last = vec3(cs.quantities("last_velocity_mm_per_s", units::mm_per_s, std::vector<double>{0, 0, 0}, {}, 3, 3));
+  const Vec3 v_last =
+      vec3(cs.quantities("last_velocity_mm_per_s", units::mm_per_s, std::vector<double>{0, 0, 0}, {}, 3, 3));
   const Vec3 f_last = vec3(cs.quantities("last_force_N", units::N, std::vector<double>{0, 0, 0}, {}, 3, 3));
   if (pts.size() % 3 != 0) {
     cs.problem("points_mm", fmt::format("{} numbers are not whole points (x, y, z each)", pts.size()),
@@ -84,12 +88,14 @@ void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string,
   if (mat < 0 || !(r > 0.0) || !(spacing > 0.0) || pts.size() < 6) return;
   if (spacing < 2.0 * r * (1.0 - 1e-12)) {
     cs.problem("spacing_mm", fmt::format("spacing {:g} mm < 2 radius_mm = {:g} mm: neighbours would overlap and start "
-                                         "pre-stressed (the contact acts in parallel with the bond)", spacing * 1e3, 2e3 * r));
+                                         "pre-stressed (the contact acts in parallel with the bond)",
+                                         spacing * 1e3, 2e3 * r));
     return;
   }
   if (bonded && !m.bonded.material(mat, mat)) {
     cs.problem("material", fmt::format("no bond material for {}", pair_text(m, mat, mat)),
-               fmt::format("add [[dem.bond_pair]] materials = [\"{0}\", \"{0}\"]", m.materials[static_cast<std::size_t>(mat)].name));
+               fmt::format("add [[dem.bond_pair]] materials = [\"{0}\", \"{0}\"]",
+                           m.materials[static_cast<std::size_t>(mat)].name));
     return;
   }
 
@@ -101,7 +107,8 @@ void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string,
   for (std::size_t k = 1; k < p.size(); ++k) total += norm(p[k] - p[k - 1]);
   const long count = static_cast<long>(std::floor(total / spacing * (1.0 + 1e-12))) + 1;
   if (count < 2) {
-    cs.problem("points_mm", fmt::format("the polyline ({:g} mm) is shorter than one spacing ({:g} mm)", total * 1e3, spacing * 1e3));
+    cs.problem("points_mm",
+               fmt::format("the polyline ({:g} mm) is shorter than one spacing ({:g} mm)", total * 1e3, spacing * 1e3));
     return;
   }
   const std::uint32_t base = static_cast<std::uint32_t>(d.particles.size());
@@ -121,7 +128,8 @@ void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string,
     pi.material = mat;
     pi.v = v0;
     d.particles.push_back(pi);
-    if (bonded && k > 0) add_bond(d, seen, base + static_cast<std::uint32_t>(k - 1), base + static_cast<std::uint32_t>(k));
+    if (bonded && k > 0)
+      add_bond(d, seen, base + static_cast<std::uint32_t>(k - 1), base + static_cast<std::uint32_t>(k));
   }
   const std::uint32_t last = base + static_cast<std::uint32_t>(count - 1);
   if (clamp_first) m.bonded.holds.push_back({name + "_first", base, d.particles[base].x, Vec3{}});
@@ -130,8 +138,8 @@ void parse_chain(io::Section& cs, std::size_t index, const std::map<std::string,
 }
 
 // ---- [[dem.bonds]]: bonds between touching particles, or listed in a CSV ----
-void parse_bond_set(io::Section& bs, const std::map<std::string, int>& mats, const std::filesystem::path& base, DemSpec& d,
-                    PairSet& seen) {
+void parse_bond_set(io::Section& bs, const std::map<std::string, int>& mats, const std::filesystem::path& base,
+                    DemSpec& d, PairSet& seen) {
   const Model& m = d.model;
   const std::string kind = bs.choice("kind", {"touching", "csv"});
   const std::uint32_t n = static_cast<std::uint32_t>(d.particles.size());
@@ -148,7 +156,9 @@ void parse_bond_set(io::Section& bs, const std::map<std::string, int>& mats, con
         bool ok = true;
         for (double q : {a, b})
           if (!(q >= 0.0 && q < static_cast<double>(n) && q == std::floor(q))) {
-            bs.problem("file", fmt::format("{}: particle {:g} does not exist (the study has {} particles, numbered from 0)", at, q, n));
+            bs.problem("file",
+                       fmt::format("{}: particle {:g} does not exist (the study has {} particles, numbered from 0)", at,
+                                   q, n));
             ok = false;
           }
         if (!ok) continue;
@@ -159,7 +169,8 @@ void parse_bond_set(io::Section& bs, const std::map<std::string, int>& mats, con
         }
         const int ma = d.particles[i].material, mb = d.particles[j].material;
         if (!m.bonded.material(ma, mb)) {
-          bs.problem("file", fmt::format("{}: no bond material for {} (particles {} and {})", at, pair_text(m, ma, mb), i, j),
+          bs.problem("file",
+                     fmt::format("{}: no bond material for {} (particles {} and {})", at, pair_text(m, ma, mb), i, j),
                      "add a [[dem.bond_pair]] for these materials");
           continue;
         }
@@ -209,12 +220,14 @@ void parse_bond_set(io::Section& bs, const std::map<std::string, int>& mats, con
     ++made;
     add_bond(d, seen, i, j);
   }
-  if (made == 0) bs.problem("kind", "no touching pair of particles to bond here", "check gap_fraction, the box and the materials");
+  if (made == 0)
+    bs.problem("kind", "no touching pair of particles to bond here", "check gap_fraction, the box and the materials");
 }
 
 }  // namespace
 
-void parse_bonded(io::Section& s, const std::map<std::string, int>& mats, const std::filesystem::path& base, DemSpec& d) {
+void parse_bonded(io::Section& s, const std::map<std::string, int>& mats, const std::filesystem::path& base,
+                  DemSpec& d) {
   Model& m = d.model;
   m.bonded.local_damping = s.number("local_damping", 0.0, io::Bounds{0.0, 1.0, false, true});
   parse_bond_pairs(s, mats, m);
@@ -235,18 +248,22 @@ void check_bond_time_step(const DemSpec& d, io::Section& s, std::vector<std::str
     x[k] = p.x;
     r[k] = p.radius;
     mat[k] = p.material;
-    mass[k] = d.model.materials[static_cast<std::size_t>(p.material)].density * 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius, 3);
+    mass[k] = d.model.materials[static_cast<std::size_t>(p.material)].density * 4.0 / 3.0 * std::numbers::pi *
+              std::pow(p.radius, 3);
   }
   const double tb = bond_oscillation_time(d.model, d.bonds, x, r, mass, mat);
   const double dt = d.model.dt;
   if (dt > 0.8 * tb && !d.allow_large_time_step)
-    s.problem("time_step_s",
-              fmt::format("time step {:g} s exceeds 80 % of the shortest bond oscillation time sqrt(m*/K) = {:.3g} s: the bonds "
-                          "would be unstable", dt, tb),
-              fmt::format("use time_step_s <= {:.3g} (20 % of it), or set allow_large_time_step = true", 0.2 * tb));
+    s.problem(
+        "time_step_s",
+        fmt::format(
+            "time step {:g} s exceeds 80 % of the shortest bond oscillation time sqrt(m*/K) = {:.3g} s: the bonds "
+            "would be unstable",
+            dt, tb),
+        fmt::format("use time_step_s <= {:.3g} (20 % of it), or set allow_large_time_step = true", 0.2 * tb));
   else if (dt > 0.3 * tb)
-    warnings.push_back(fmt::format("time step is {:.0f} % of the shortest bond oscillation time {:.3g} s (more than 30 %)",
-                                   100 * dt / tb, tb));
+    warnings.push_back(fmt::format(
+        "time step is {:.0f} % of the shortest bond oscillation time {:.3g} s (more than 30 %)", 100 * dt / tb, tb));
 }
 
 }  // namespace tdk::dem

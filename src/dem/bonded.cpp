@@ -21,7 +21,8 @@ double sign(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
 
 // Local damping of one vector load against a velocity, per component (Cundall 1987).
 Vec3 local_damped(const Vec3& f, const Vec3& v, double alpha) {
-  return {-alpha * std::fabs(f.x) * sign(v.x), -alpha * std::fabs(f.y) * sign(v.y), -alpha * std::fabs(f.z) * sign(v.z)};
+  return {-alpha * std::fabs(f.x) * sign(v.x), -alpha * std::fabs(f.y) * sign(v.y),
+          -alpha * std::fabs(f.z) * sign(v.z)};
 }
 
 }  // namespace
@@ -178,7 +179,8 @@ std::vector<BondRecord> bond_records(const Model& model, const State& s) {
 }
 
 double bond_oscillation_time(const Model& model, const std::vector<BondInit>& bonds, const std::vector<Vec3>& x,
-                             const std::vector<double>& r, const std::vector<double>& m, const std::vector<int>& material) {
+                             const std::vector<double>& r, const std::vector<double>& m,
+                             const std::vector<int>& material) {
   double t = std::numeric_limits<double>::infinity();
   for (const BondInit& b : bonds) {
     const BondMaterial* mat = model.bonded.material(material[b.i], material[b.j]);
@@ -193,7 +195,8 @@ double bond_oscillation_time(const Model& model, const std::vector<BondInit>& bo
     const double ii = 0.4 * m[b.i] * r[b.i] * r[b.i], ij = 0.4 * m[b.j] * r[b.j] * r[b.j];
     const double ie = ii * ij / (ii + ij);
     // The shear spring acts at the contact point, about half the bond length from each centre.
-    t = std::min({t, std::sqrt(me / kn), std::sqrt(me / ks), std::sqrt(ie / (kb + ks * 0.25 * len * len)), std::sqrt(ie / kt)});
+    t = std::min(
+        {t, std::sqrt(me / kn), std::sqrt(me / ks), std::sqrt(ie / (kb + ks * 0.25 * len * len)), std::sqrt(ie / kt)});
   }
   return t;
 }

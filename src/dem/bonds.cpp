@@ -95,8 +95,8 @@ BondStress bond_stress(const Bond& bd, const BondBody& a, const BondBody& b, con
   return {-fn / s.a + norm(bd.mb) * bd.radius / s.i, norm(bd.fs) / s.a + norm(bd.mt) * bd.radius / s.j};
 }
 
-std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs(const std::vector<Vec3>& x, const std::vector<double>& r,
-                                                                    double gap_fraction) {
+std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs(const std::vector<Vec3>& x,
+                                                                    const std::vector<double>& r, double gap_fraction) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
   if (x.empty()) return out;
   // Hash grid with cells of the largest reach, then the 27 neighbouring cells.

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <unordered_map>
@@ -70,8 +70,8 @@ double disk_quadrant(double rho, double x, double y) {
 
 double disk_rectangle_area(double rho, double x0, double x1, double y0, double y1) {
   if (!(x1 > x0) || !(y1 > y0) || rho <= 0.0) return 0.0;
-  const double a = disk_quadrant(rho, x1, y1) - disk_quadrant(rho, x0, y1) - disk_quadrant(rho, x1, y0) +
-                   disk_quadrant(rho, x0, y0);
+  const double a =
+      disk_quadrant(rho, x1, y1) - disk_quadrant(rho, x0, y1) - disk_quadrant(rho, x1, y0) + disk_quadrant(rho, x0, y0);
   return std::clamp(a, 0.0, kPi * rho * rho);
 }
 
@@ -173,8 +173,10 @@ Coordination coordination(const std::vector<Vec3>& x, const std::vector<double>&
         }
     ++out.particles;
     contacts += zi;
-    if (zi < 2) ++out.rattlers;
-    else contacts_loaded += zi;
+    if (zi < 2)
+      ++out.rattlers;
+    else
+      contacts_loaded += zi;
   }
   out.mean = out.particles > 0 ? static_cast<double>(contacts) / static_cast<double>(out.particles) : 0.0;
   const long loaded = out.particles - out.rattlers;

@@ -12,7 +12,8 @@ BulkMeasureSpec parse_bulk_measures(io::Section root) {
   io::Section s = dem.section("measure");
   // --- Solid fraction / coordination box ---
   const bool has_lo = s.has("region_min_mm"), has_hi = s.has("region_max_mm");
-  if (has_lo != has_hi) s.problem(has_lo ? "region_max_mm" : "region_min_mm", "give both region_min_mm and region_max_mm");
+  if (has_lo != has_hi)
+    s.problem(has_lo ? "region_max_mm" : "region_min_mm", "give both region_min_mm and region_max_mm");
   if (has_lo && has_hi) {
     const auto lo = s.quantities("region_min_mm", units::mm, std::nullopt, {}, 3, 3);
     const auto hi = s.quantities("region_max_mm", units::mm, std::nullopt, {}, 3, 3);
@@ -40,10 +41,10 @@ BulkMeasureSpec parse_bulk_measures(io::Section root) {
     h.bin_width = s.quantity("heap_bin_mm", units::mm, std::nullopt, io::Bounds::positive());
     h.fit_from = s.number("heap_fit_from", 0.2, io::Bounds{0.0, 1.0, false, true});
     h.fit_to = s.number("heap_fit_to", 0.8, io::Bounds{0.0, 1.0, true, false});
-    if (!(h.fit_to > h.fit_from))
-      s.problem("heap_fit_to", fmt::format("must exceed heap_fit_from ({:g})", h.fit_from));
+    if (!(h.fit_to > h.fit_from)) s.problem("heap_fit_to", fmt::format("must exceed heap_fit_from ({:g})", h.fit_from));
   }
-  if (!m.any()) s.problem("heap", "[dem.measure] asks for nothing", "give region_min_mm/region_max_mm or heap = \"radial\"|\"x\"");
+  if (!m.any())
+    s.problem("heap", "[dem.measure] asks for nothing", "give region_min_mm/region_max_mm or heap = \"radial\"|\"x\"");
   return m;
 }
 

@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -70,17 +70,38 @@ struct Reader {
 
 template <class IO, class S>
 void fields(IO& io, S& s) {
-  io.vec(s.x); io.vec(s.v); io.vec(s.w);
-  io.vec(s.r); io.vec(s.m); io.vec(s.inv_m); io.vec(s.inv_i);
-  io.vec(s.type); io.vec(s.id);
-  io.vec(s.f); io.vec(s.t);
-  io.vec(s.wall_shear); io.vec(s.wall_aux); io.vec(s.wall_force); io.vec(s.wall_torque);
+  io.vec(s.x);
+  io.vec(s.v);
+  io.vec(s.w);
+  io.vec(s.r);
+  io.vec(s.m);
+  io.vec(s.inv_m);
+  io.vec(s.inv_i);
+  io.vec(s.type);
+  io.vec(s.id);
+  io.vec(s.f);
+  io.vec(s.t);
+  io.vec(s.wall_shear);
+  io.vec(s.wall_aux);
+  io.vec(s.wall_force);
+  io.vec(s.wall_torque);
   auto& nl = s.nl;
-  io.vec(nl.row); io.vec(nl.j); io.vec(nl.w); io.vec(nl.shear); io.vec(nl.aux);
-  io.vec(nl.ovf_begin); io.vec(nl.ovf_row); io.vec(nl.ovf_slot); io.vec(nl.wall_mask);
-  io.vec(nl.x_build); io.vec(nl.wall_disp_build);
-  io.pod(nl.builds); io.pod(s.step); io.pod(s.r_max);
-  io.vec(s.bonds.list); io.pod(s.bonds.broken);
+  io.vec(nl.row);
+  io.vec(nl.j);
+  io.vec(nl.w);
+  io.vec(nl.shear);
+  io.vec(nl.aux);
+  io.vec(nl.ovf_begin);
+  io.vec(nl.ovf_row);
+  io.vec(nl.ovf_slot);
+  io.vec(nl.wall_mask);
+  io.vec(nl.x_build);
+  io.vec(nl.wall_disp_build);
+  io.pod(nl.builds);
+  io.pod(s.step);
+  io.pod(s.r_max);
+  io.vec(s.bonds.list);
+  io.pod(s.bonds.broken);
 }
 
 // Added in format 02: the last build's step and particle bounds (the reach of turning plane walls,
@@ -88,7 +109,9 @@ void fields(IO& io, S& s) {
 // does not depend on the hash map's iteration order, each mesh's load and the contact count.
 template <class IO, class NL>
 void build_fields(IO& io, NL& nl) {
-  io.pod(nl.build_step); io.pod(nl.build_lo); io.pod(nl.build_hi);
+  io.pod(nl.build_step);
+  io.pod(nl.build_lo);
+  io.pod(nl.build_hi);
 }
 void mesh_fields(Writer& io, const MeshWallState& m) {
   std::vector<std::uint64_t> keys;
@@ -100,7 +123,9 @@ void mesh_fields(Writer& io, const MeshWallState& m) {
     io.pod(k);
     io.vec(m.history.at(k));
   }
-  io.vec(m.force); io.vec(m.torque); io.pod(m.contacts);
+  io.vec(m.force);
+  io.vec(m.torque);
+  io.pod(m.contacts);
 }
 void mesh_fields(Reader& io, MeshWallState& m) {
   std::uint64_t count = 0;
@@ -116,9 +141,10 @@ void mesh_fields(Reader& io, MeshWallState& m) {
     if (!m.history.emplace(k, std::move(h)).second)
       throw RuntimeError(fmt::format("checkpoint {}: corrupt: mesh contact history key repeated", io.file));
   }
-  io.vec(m.force); io.vec(m.torque); io.pod(m.contacts);
+  io.vec(m.force);
+  io.vec(m.torque);
+  io.pod(m.contacts);
 }
-
 
 constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 
@@ -127,8 +153,10 @@ constexpr std::size_t kChecksumBytes = sizeof(std::uint64_t);
 }
 
 // Offsets into CSR arrays: starts at 0, never decreases, ends at `total`.
-void check_offsets(const std::string& name, const char* what, const std::vector<std::uint32_t>& row, std::size_t total) {
-  if (row.empty() || row.front() != 0 || row.back() != total) corrupt(name, fmt::format("{} offsets do not span their list", what));
+void check_offsets(const std::string& name, const char* what, const std::vector<std::uint32_t>& row,
+                   std::size_t total) {
+  if (row.empty() || row.front() != 0 || row.back() != total)
+    corrupt(name, fmt::format("{} offsets do not span their list", what));
   for (std::size_t k = 1; k < row.size(); ++k)
     if (row[k] < row[k - 1]) corrupt(name, fmt::format("{} offsets decrease at {}", what, k));
 }
@@ -141,9 +169,15 @@ void check_loaded(const std::string& name, const State& s, const Model& model) {
     if (got != want) corrupt(name, fmt::format("{} has {} entries, expected {}", what, got, want));
   };
   if (n > std::numeric_limits<std::uint32_t>::max() / 2) corrupt(name, fmt::format("{} particles", n));
-  for (const auto& [what, got] : {std::pair<const char*, std::size_t>{"v", s.v.size()}, {"w", s.w.size()}, {"r", s.r.size()},
-                                  {"m", s.m.size()}, {"inv_m", s.inv_m.size()}, {"inv_i", s.inv_i.size()},
-                                  {"type", s.type.size()}, {"id", s.id.size()}, {"nl.wall_mask", s.nl.wall_mask.size()},
+  for (const auto& [what, got] : {std::pair<const char*, std::size_t>{"v", s.v.size()},
+                                  {"w", s.w.size()},
+                                  {"r", s.r.size()},
+                                  {"m", s.m.size()},
+                                  {"inv_m", s.inv_m.size()},
+                                  {"inv_i", s.inv_i.size()},
+                                  {"type", s.type.size()},
+                                  {"id", s.id.size()},
+                                  {"nl.wall_mask", s.nl.wall_mask.size()},
                                   {"nl.x_build", s.nl.x_build.size()}})
     size_is(what, got, n);
   // Particles: finite positive radii and masses, materials of the model, ids a permutation.
@@ -151,11 +185,12 @@ void check_loaded(const std::string& name, const State& s, const Model& model) {
   const std::uint32_t wall_bits = nw >= 32 ? ~0u : (1u << nw) - 1u;  // the kernel indexes walls by these bits
   double r_max = 0.0;
   for (std::size_t p = 0; p < n; ++p) {
-    if (!(s.r[p] > 0.0) || !std::isfinite(s.r[p]) || !(s.m[p] > 0.0) || !std::isfinite(s.m[p]) ||
-        !(s.inv_m[p] > 0.0) || !(s.inv_i[p] > 0.0))
+    if (!(s.r[p] > 0.0) || !std::isfinite(s.r[p]) || !(s.m[p] > 0.0) || !std::isfinite(s.m[p]) || !(s.inv_m[p] > 0.0) ||
+        !(s.inv_i[p] > 0.0))
       corrupt(name, fmt::format("particle {} has a radius, mass or inertia that is not positive", p));
     if (s.type[p] >= nm) corrupt(name, fmt::format("particle {} has material {}, the study has {}", p, s.type[p], nm));
-    if (s.id[p] >= n || seen[s.id[p]]) corrupt(name, fmt::format("particle {} has id {}, repeated or out of range", p, s.id[p]));
+    if (s.id[p] >= n || seen[s.id[p]])
+      corrupt(name, fmt::format("particle {} has id {}, repeated or out of range", p, s.id[p]));
     seen[s.id[p]] = 1;
     r_max = std::max(r_max, s.r[p]);
     // A checkpoint is taken only of a finite state (run.hpp stops at the first non-finite value).
@@ -216,7 +251,8 @@ void check_loaded(const std::string& name, const State& s, const Model& model) {
   // Mesh walls: histories keyed by particle id and mesh, one load per mesh.
   const std::size_t nmesh = model.meshes.size();
   for (const auto& [key, hs] : s.mesh_walls.history)
-    if ((key & 0xffff) >= nmesh || (key >> 16) >= n) corrupt(name, fmt::format("mesh contact key {:x} out of range", key));
+    if ((key & 0xffff) >= nmesh || (key >> 16) >= n)
+      corrupt(name, fmt::format("mesh contact key {:x} out of range", key));
   if (!s.mesh_walls.force.empty() || !s.mesh_walls.torque.empty()) {
     size_is("mesh force", s.mesh_walls.force.size(), nmesh);
     size_is("mesh torque", s.mesh_walls.torque.size(), nmesh);
@@ -241,9 +277,10 @@ State decode_checkpoint(std::string_view data, std::uint64_t tag, const Model& m
   if (data.size() < sizeof kMagic || std::memcmp(data.data(), kMagic, kVersionAt) != 0)
     throw RuntimeError(fmt::format("checkpoint {}: not a tdk DEM checkpoint", name));
   if (std::memcmp(data.data() + kVersionAt, kMagic + kVersionAt, sizeof kMagic - kVersionAt) != 0)
-    throw RuntimeError(fmt::format("checkpoint {}: format version {}, this tdk reads version {} (03 added a checksum); "
-                                   "rerun from the start",
-                                   name, std::string(data.data() + kVersionAt, 2), std::string(kMagic + kVersionAt, 2)));
+    throw RuntimeError(
+        fmt::format("checkpoint {}: format version {}, this tdk reads version {} (03 added a checksum); "
+                    "rerun from the start",
+                    name, std::string(data.data() + kVersionAt, 2), std::string(kMagic + kVersionAt, 2)));
   if (data.size() < sizeof kMagic + sizeof(std::uint64_t) + kChecksumBytes) corrupt(name, "truncated");
   const std::string_view body = data.substr(0, data.size() - kChecksumBytes);
   std::uint64_t sum = 0;

@@ -187,11 +187,11 @@ std::uint64_t state_hash(const State& s) {
 
 double bytes_per_particle(const State& s) {
   const auto b = [](const auto& v) { return static_cast<double>(v.capacity() * sizeof(v[0])); };
-  double total = b(s.x) + b(s.v) + b(s.w) + b(s.r) + b(s.m) + b(s.inv_m) + b(s.inv_i) + b(s.type) + b(s.id) +
-                 b(s.f) + b(s.t) + b(s.wall_shear) + b(s.wall_aux);
+  double total = b(s.x) + b(s.v) + b(s.w) + b(s.r) + b(s.m) + b(s.inv_m) + b(s.inv_i) + b(s.type) + b(s.id) + b(s.f) +
+                 b(s.t) + b(s.wall_shear) + b(s.wall_aux);
   const NeighborList& nl = s.nl;
-  total += b(nl.row) + b(nl.j) + b(nl.w) + b(nl.shear) + b(nl.aux) + b(nl.ovf_begin) + b(nl.ovf_row) +
-           b(nl.ovf_slot) + b(nl.wall_mask) + b(nl.x_build);
+  total += b(nl.row) + b(nl.j) + b(nl.w) + b(nl.shear) + b(nl.aux) + b(nl.ovf_begin) + b(nl.ovf_row) + b(nl.ovf_slot) +
+           b(nl.wall_mask) + b(nl.x_build);
   return total / static_cast<double>(std::max<std::size_t>(1, s.size()));
 }
 
@@ -211,10 +211,14 @@ TimeStepCheck check_time_step(const Model& model, const State& s, double impact_
     for (std::size_t b = 0; b < nm; ++b) {
       if (!std::isfinite(rmin[b])) continue;
       const double me = mass(a) * mass(b) / (mass(a) + mass(b)), re = rmin[a] * rmin[b] / (rmin[a] + rmin[b]);
-      c.hertz_s = std::min(c.hertz_s, hertz_contact_time(me, re, model.pair(static_cast<int>(a), static_cast<int>(b)).e_star, impact_speed));
+      c.hertz_s = std::min(
+          c.hertz_s,
+          hertz_contact_time(me, re, model.pair(static_cast<int>(a), static_cast<int>(b)).e_star, impact_speed));
     }
     for (const auto& w : model.walls)
-      c.hertz_s = std::min(c.hertz_s, hertz_contact_time(mass(a), rmin[a], model.pair(static_cast<int>(a), w.material).e_star, impact_speed));
+      c.hertz_s = std::min(
+          c.hertz_s,
+          hertz_contact_time(mass(a), rmin[a], model.pair(static_cast<int>(a), w.material).e_star, impact_speed));
   }
   c.fraction = model.dt / c.rayleigh_s;
   c.steps_per_collision = c.hertz_s / model.dt;

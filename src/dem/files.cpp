@@ -106,7 +106,8 @@ io::PolyData wall_frame(const dem::Model& m, const State& s, double t) {
     u = u * (1.0 / dem::norm(u));
     const Vec3 v = dem::cross(w.normal, u);
     const std::int64_t k = static_cast<std::int64_t>(d.point_count());
-    for (const auto& [su, sv] : {std::pair{-1.0, -1.0}, std::pair{1.0, -1.0}, std::pair{1.0, 1.0}, std::pair{-1.0, 1.0}}) {
+    for (const auto& [su, sv] :
+         {std::pair{-1.0, -1.0}, std::pair{1.0, -1.0}, std::pair{1.0, 1.0}, std::pair{-1.0, 1.0}}) {
       const Vec3 x = p + u * (su * half) + v * (sv * half);
       d.points.insert(d.points.end(), {x.x, x.y, x.z});
     }

@@ -7,9 +7,9 @@
 #include <type_traits>
 
 #include "tdk/core/parallel.hpp"
+#include "tdk/dem/contact_models.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/forces.hpp"
-#include "tdk/dem/contact_models.hpp"
 
 namespace tdk::dem {
 namespace {
@@ -328,9 +328,15 @@ template <bool kCdt, bool kPeer>
 #define TDK_DEM_CLONES
 #endif
 TDK_DEM_CLONES void hm_lanes_cdt(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<true, false>(L, nb, dt); }
-TDK_DEM_CLONES void hm_lanes_plain(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<false, false>(L, nb, dt); }
-TDK_DEM_CLONES void hm_lanes_cdt_peer(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<true, true>(L, nb, dt); }
-TDK_DEM_CLONES void hm_lanes_plain_peer(HmLanes& L, std::uint32_t nb, double dt) { hm_lanes_compute<false, true>(L, nb, dt); }
+TDK_DEM_CLONES void hm_lanes_plain(HmLanes& L, std::uint32_t nb, double dt) {
+  hm_lanes_compute<false, false>(L, nb, dt);
+}
+TDK_DEM_CLONES void hm_lanes_cdt_peer(HmLanes& L, std::uint32_t nb, double dt) {
+  hm_lanes_compute<true, true>(L, nb, dt);
+}
+TDK_DEM_CLONES void hm_lanes_plain_peer(HmLanes& L, std::uint32_t nb, double dt) {
+  hm_lanes_compute<false, true>(L, nb, dt);
+}
 
 /// One block with the batched Hertz-Mindlin kernel (same slots and addition order as block_forces).
 template <bool kCdt, bool kPeer>
@@ -379,10 +385,14 @@ void block_forces_hm(const Model& model, State& s, std::size_t b, const WallNow*
   };
   // Runs the lanes, scatters them in list order, and finishes the rows before `complete`.
   const auto flush = [&](std::size_t complete) {
-    if constexpr (kCdt && kPeer) hm_lanes_cdt_peer(L, nb, dt);
-    else if constexpr (kCdt) hm_lanes_cdt(L, nb, dt);
-    else if constexpr (kPeer) hm_lanes_plain_peer(L, nb, dt);
-    else hm_lanes_plain(L, nb, dt);
+    if constexpr (kCdt && kPeer)
+      hm_lanes_cdt_peer(L, nb, dt);
+    else if constexpr (kCdt)
+      hm_lanes_cdt(L, nb, dt);
+    else if constexpr (kPeer)
+      hm_lanes_plain_peer(L, nb, dt);
+    else
+      hm_lanes_plain(L, nb, dt);
     for (std::uint32_t l = 0; l < nb; ++l) {
       while (next_final < L.row[l]) finish_row(next_final++);
       const Vec3 f{L.fx[l], L.fy[l], L.fz[l]};
@@ -434,7 +444,8 @@ void block_forces_hm(const Model& model, State& s, std::size_t b, const WallNow*
         const Vec3 sh = SH[k];
         const std::uint64_t bits = std::bit_cast<std::uint64_t>(sh.x) | std::bit_cast<std::uint64_t>(sh.y) |
                                    std::bit_cast<std::uint64_t>(sh.z);
-        if ((bits & drop) != 0) [[unlikely]] SH[k] = Vec3{};
+        if ((bits & drop) != 0) [[unlikely]]
+          SH[k] = Vec3{};
       }
       for (std::uint32_t h = 0; h < nh; ++h) {
         if (nb == HmLanes::kLanes) flush(i);
@@ -498,9 +509,12 @@ void block_forces_hm(const Model& model, State& s, std::size_t b, const WallNow*
 /// kPeer: every pair uses Conventions::kLiggghts (the scalar kernel reads each pair's own).
 template <class Call, bool kPeer>
 void run_block(const Model& model, State& s, std::size_t b, const WallNow* walls, Vec3* wacc) {
-  if constexpr (std::is_same_v<Call, Fixed<HertzNormal, CdtRolling>>) block_forces_hm<true, kPeer>(model, s, b, walls, wacc);
-  else if constexpr (std::is_same_v<Call, Fixed<HertzNormal, NoRolling>>) block_forces_hm<false, kPeer>(model, s, b, walls, wacc);
-  else block_forces<Call>(model, s, b, walls, wacc);
+  if constexpr (std::is_same_v<Call, Fixed<HertzNormal, CdtRolling>>)
+    block_forces_hm<true, kPeer>(model, s, b, walls, wacc);
+  else if constexpr (std::is_same_v<Call, Fixed<HertzNormal, NoRolling>>)
+    block_forces_hm<false, kPeer>(model, s, b, walls, wacc);
+  else
+    block_forces<Call>(model, s, b, walls, wacc);
 }
 
 template <class Call, bool kPeer = false>
@@ -509,7 +523,8 @@ void all_blocks(const Model& model, State& s, int threads, const WallNow* walls,
   const std::size_t stride = 2 * model.walls.size();
   // A block is a unit any thread may take (core::parallel_chunks): the caller goes on alone when a
   // helper is descheduled, instead of waiting for it at a barrier.
-  core::parallel_chunks(nblocks, threads, [&](std::size_t b) { run_block<Call, kPeer>(model, s, b, walls, wacc.data() + b * stride); });
+  core::parallel_chunks(nblocks, threads,
+                        [&](std::size_t b) { run_block<Call, kPeer>(model, s, b, walls, wacc.data() + b * stride); });
 }
 
 }  // namespace
@@ -533,10 +548,18 @@ void compute_forces(const Model& model, State& s, int threads) {
 
   // --- Pair and wall forces, block by block (one template instance for the whole pass) ---
   switch (model.combo) {
-    case ModelCombo::kHertzNone: all_blocks<Fixed<HertzNormal, NoRolling>>(model, s, threads, walls.data(), wacc); break;
-    case ModelCombo::kHertzCdt: all_blocks<Fixed<HertzNormal, CdtRolling>>(model, s, threads, walls.data(), wacc); break;
-    case ModelCombo::kHertzNonePeer: all_blocks<Fixed<HertzNormal, NoRolling>, true>(model, s, threads, walls.data(), wacc); break;
-    case ModelCombo::kHertzCdtPeer: all_blocks<Fixed<HertzNormal, CdtRolling>, true>(model, s, threads, walls.data(), wacc); break;
+    case ModelCombo::kHertzNone:
+      all_blocks<Fixed<HertzNormal, NoRolling>>(model, s, threads, walls.data(), wacc);
+      break;
+    case ModelCombo::kHertzCdt:
+      all_blocks<Fixed<HertzNormal, CdtRolling>>(model, s, threads, walls.data(), wacc);
+      break;
+    case ModelCombo::kHertzNonePeer:
+      all_blocks<Fixed<HertzNormal, NoRolling>, true>(model, s, threads, walls.data(), wacc);
+      break;
+    case ModelCombo::kHertzCdtPeer:
+      all_blocks<Fixed<HertzNormal, CdtRolling>, true>(model, s, threads, walls.data(), wacc);
+      break;
     case ModelCombo::kMixed: all_blocks<Mixed>(model, s, threads, walls.data(), wacc); break;
   }
 
@@ -554,8 +577,7 @@ void compute_forces(const Model& model, State& s, int threads) {
   });
 
   // --- Triangle-mesh walls: fixed particle chunks, loads summed in chunk order (mesh_wall.cpp) ---
-  if (!model.meshes.empty())
-    add_mesh_wall_forces(model, s, threads);
+  if (!model.meshes.empty()) add_mesh_wall_forces(model, s, threads);
 
   // --- Bonds, point loads, local damping: after every other force (bonded.cpp) ---
   add_bonded_forces(model, s, threads);
@@ -582,8 +604,8 @@ ContactOut pair_force_now(const Model& model, const State& s, std::uint32_t i, s
   touching = Mixed::touching(p, delta, r_eff, aux.v);
   if (!touching) return {};
   Vec3 shear = s.nl.shear[k];
-  const ContactIn c{(1.0 / dist) * d, delta, s.r[i], s.r[j], r_eff, s.m[i] * s.m[j] / (s.m[i] + s.m[j]),
-                    s.v[i] - s.v[j], s.w[i], s.w[j]};
+  const ContactIn c{(1.0 / dist) * d, delta,  s.r[i], s.r[j], r_eff, s.m[i] * s.m[j] / (s.m[i] + s.m[j]),
+                    s.v[i] - s.v[j],  s.w[i], s.w[j]};
   // dt = 0: the history is not advanced, so this is the force the last step applied (with the
   // current, full-step velocities in the dashpots).
   return Mixed::eval(p, c, 0.0, shear, aux.v);

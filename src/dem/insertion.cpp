@@ -286,8 +286,8 @@ FillResult random_fill(const FillSpec& spec) {
   return res;
 }
 
-FillResult lattice_fill(const Region& g, Lattice lattice, double gap, const SizeDistribution& sizes, const MaterialMix& mix,
-                        std::uint64_t seed, long max_count) {
+FillResult lattice_fill(const Region& g, Lattice lattice, double gap, const SizeDistribution& sizes,
+                        const MaterialMix& mix, std::uint64_t seed, long max_count) {
   FillResult res;
   InsertionRng rng(seed);
   const double rmax = sizes.largest();
@@ -334,7 +334,8 @@ FillResult lattice_fill(const Region& g, Lattice lattice, double gap, const Size
   res.solid_fraction = vol > 0.0 ? placed_volume / vol : 0.0;
   res.reached = max_count <= 0 || static_cast<long>(res.particles.size()) >= max_count;
   if (!res.reached)
-    res.message = fmt::format("the lattice holds {} particles in the region, {} were asked for", res.particles.size(), max_count);
+    res.message =
+        fmt::format("the lattice holds {} particles in the region, {} were asked for", res.particles.size(), max_count);
   return res;
 }
 

@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-nlohmann::json angle_json(double rad) { return std::isfinite(rad) ? nlohmann::json(rad * kDeg) : nlohmann::json(nullptr); }
+nlohmann::json angle_json(double rad) {
+  return std::isfinite(rad) ? nlohmann::json(rad * kDeg) : nlohmann::json(nullptr);
+}
 
 // The fitted line of a flank over the bins it used (mm), for the figure.
 void add_flank(plot::Figure& f, const dem::HeapProfile& p, const dem::HeapFlank& fl, const std::string& label) {
@@ -43,9 +45,10 @@ BulkMeasures take_bulk_measures(const dem::BulkMeasureSpec& spec, const dem::Sta
     out.json["coordination_without_rattlers"] = c.mean_without_rattlers;
     out.json["coordination_particles"] = c.particles;
     out.json["rattlers"] = c.rattlers;
-    out.text += fmt::format("  solid fraction {:.4f} in the measuring box ({} spheres reach it); coordination {:.2f} "
-                            "({:.2f} without {} rattlers)\n",
-                            f.fraction, f.particles, c.mean, c.mean_without_rattlers, c.rattlers);
+    out.text += fmt::format(
+        "  solid fraction {:.4f} in the measuring box ({} spheres reach it); coordination {:.2f} "
+        "({:.2f} without {} rattlers)\n",
+        f.fraction, f.particles, c.mean, c.mean_without_rattlers, c.rattlers);
   }
   // --- Heap profile and angle of repose ---
   if (spec.heap) {
@@ -59,10 +62,12 @@ BulkMeasures take_bulk_measures(const dem::BulkMeasureSpec& spec, const dem::Sta
       out.json["repose_right_deg"] = angle_json(p.right.angle);
     }
     if (!p.message.empty()) out.json["heap_message"] = p.message;
-    out.text += std::isfinite(p.angle)
-                    ? fmt::format("  angle of repose {:.1f}° (heap height {:.1f} mm{})\n", p.angle * kDeg, p.height * 1e3,
-                                  radial ? "" : fmt::format(", flanks {:.1f}° and {:.1f}°", p.left.angle * kDeg, p.right.angle * kDeg))
-                    : fmt::format("  angle of repose: not measured ({})\n", p.message);
+    out.text +=
+        std::isfinite(p.angle)
+            ? fmt::format(
+                  "  angle of repose {:.1f}° (heap height {:.1f} mm{})\n", p.angle * kDeg, p.height * 1e3,
+                  radial ? "" : fmt::format(", flanks {:.1f}° and {:.1f}°", p.left.angle * kDeg, p.right.angle * kDeg))
+            : fmt::format("  angle of repose: not measured ({})\n", p.message);
     // Profile table: bin centre, surface height, which flank fitted it.
     std::vector<int> used(p.s.size(), 0);
     for (int b : p.left.bins) used[static_cast<std::size_t>(b)] = -1;
@@ -102,8 +107,10 @@ BulkMeasures take_bulk_measures(const dem::BulkMeasureSpec& spec, const dem::Sta
       f.legend = plot::LegendPos::kUpperRight;
     }
     f.scatter(ss, hh, "surface (not fitted)", plot::Style{"#7f7f7f", 1.0, "", "o", 3.0, 1.0});
-    f.scatter(fs, fh, fmt::format("fitted band {:.0f}–{:.0f} % of H", 100 * spec.heap_spec.fit_from, 100 * spec.heap_spec.fit_to),
-              plot::Style{"#1f77b4", 1.0, "", "o", 3.5, 1.0});
+    f.scatter(
+        fs, fh,
+        fmt::format("fitted band {:.0f}–{:.0f} % of H", 100 * spec.heap_spec.fit_from, 100 * spec.heap_spec.fit_to),
+        plot::Style{"#1f77b4", 1.0, "", "o", 3.5, 1.0});
     add_flank(f, p, p.left, "left flank");
     add_flank(f, p, p.right, radial ? "flank" : "right flank");
     out.heap_figure = f;

@@ -26,7 +26,8 @@ MeshTopology build_topology(const TriangleMesh& mesh) {
   for (std::size_t k = 0; k < nt; ++k) {
     const auto& tri = mesh.triangles[k];
     // Normal and area from the cross product of two sides.
-    const Vector3d c = (mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
+    const Vector3d c =
+        (mesh.vertices[tri[1]] - mesh.vertices[tri[0]]).cross(mesh.vertices[tri[2]] - mesh.vertices[tri[0]]);
     const double n2 = c.norm();
     t.areas[k] = 0.5 * n2;
     t.normals[k] = n2 > 0.0 ? Vector3d(c / n2) : Vector3d::Zero();
@@ -152,8 +153,7 @@ void require_closed(const TriangleMesh& mesh, const MeshTopology& topo, const st
 
 double mesh_volume(const TriangleMesh& mesh) {
   double v = 0.0;
-  for (const auto& t : mesh.triangles)
-    v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
+  for (const auto& t : mesh.triangles) v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]]));
   return v / 6.0;
 }
 
@@ -251,8 +251,10 @@ MeshIndex::MeshIndex(const TriangleMesh& mesh, double cell) {
       for (int k = a[2]; k <= b[2]; ++k)
         for (int j = a[1]; j <= b[1]; ++j)
           for (int i = a[0]; i <= b[0]; ++i) {
-            if (pass == 0) ++count[cell_id(i, j, k)];
-            else ids_[fill[cell_id(i, j, k)]++] = static_cast<int>(t);
+            if (pass == 0)
+              ++count[cell_id(i, j, k)];
+            else
+              ids_[fill[cell_id(i, j, k)]++] = static_cast<int>(t);
           }
     }
   }
@@ -284,8 +286,8 @@ void MeshIndex::candidates(const Vector3d& p, double radius, std::vector<int>& o
   out.erase(std::unique(out.begin() + static_cast<std::ptrdiff_t>(first), out.end()), out.end());
 }
 
-void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const MeshIndex& index,
-                          const Vector3d& p, double r, std::vector<MeshContact>& out, std::vector<int>& scratch) {
+void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const MeshIndex& index, const Vector3d& p,
+                          double r, std::vector<MeshContact>& out, std::vector<int>& scratch) {
   scratch.clear();
   index.candidates(p, r, scratch);
   sphere_mesh_contacts(mesh, topo, scratch, 0, scratch.size(), p, r, out);
@@ -321,7 +323,9 @@ void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, co
     MeshContact c;
     c.feature = cp.feature;
     c.triangle = t;
-    c.index = cp.feature == Feature::kFace ? t : cp.feature == Feature::kEdge ? topo.triangle_edges[t][cp.local] : tri[cp.local];
+    c.index = cp.feature == Feature::kFace   ? t
+              : cp.feature == Feature::kEdge ? topo.triangle_edges[t][cp.local]
+                                             : tri[cp.local];
     c.point = cp.point;
     const double dist = std::sqrt(dist2);
     c.normal = dist > 1e-14 * r ? Vector3d(d / dist) : topo.normals[t];  // centre on the surface: face normal
@@ -354,9 +358,8 @@ void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, co
   });
   out.clear();
   for (const auto& c : kept) {
-    const bool dup = std::any_of(out.begin(), out.end(), [&](const MeshContact& k) {
-      return (k.point - c.point).squaredNorm() <= tol2;
-    });
+    const bool dup = std::any_of(out.begin(), out.end(),
+                                 [&](const MeshContact& k) { return (k.point - c.point).squaredNorm() <= tol2; });
     if (!dup) out.push_back(c);
   }
 }

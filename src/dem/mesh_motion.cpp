@@ -69,7 +69,8 @@ Pose PrescribedMotion::at(double t) const {
       p.rotation = AngleAxisd(rows_.back().angle, axis_).toRotationMatrix();
       return p;
     }
-    const auto it = std::upper_bound(rows_.begin(), rows_.end(), t, [](double v, const MotionRow& r) { return v < r.t; });
+    const auto it =
+        std::upper_bound(rows_.begin(), rows_.end(), t, [](double v, const MotionRow& r) { return v < r.t; });
     const MotionRow& b = *it;
     const MotionRow& a = *(it - 1);
     const double h = b.t - a.t, s = (t - a.t) / h;

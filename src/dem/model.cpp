@@ -4,8 +4,8 @@
 #include <numbers>
 
 #include "tdk/core/error.hpp"
-#include "tdk/dem/model.hpp"
 #include "tdk/dem/contact_models.hpp"
+#include "tdk/dem/model.hpp"
 
 namespace tdk::dem {
 
@@ -51,8 +51,10 @@ void finalize_model(Model& m) {
     m.max_gap = std::max(m.max_gap, p.interaction_gap);
     m.uses_aux = m.uses_aux || models_uses_aux(p);
     const ModelCombo c = combo_of(p);
-    if (first) m.combo = c;
-    else if (c != m.combo) m.combo = ModelCombo::kMixed;
+    if (first)
+      m.combo = c;
+    else if (c != m.combo)
+      m.combo = ModelCombo::kMixed;
     first = false;
   }
 }

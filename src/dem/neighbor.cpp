@@ -218,15 +218,19 @@ void rebuild(const Model& model, State& s) {
     nl.wall_disp_build[q] = wl.motion.displacement(t_now);
     const PlaneNow pl = plane_at(wl, t_now);  // a turning wall: its normal now
     for (std::size_t k = 0; k < n; ++k)
-      if (dot(s.x[k] - pl.point, pl.normal) < s.r[k] + model.skin) nl.wall_mask[k] |= 1u << q;
-      else s.wall_shear[k * nw + q] = Vec3{};
+      if (dot(s.x[k] - pl.point, pl.normal) < s.r[k] + model.skin)
+        nl.wall_mask[k] |= 1u << q;
+      else
+        s.wall_shear[k * nw + q] = Vec3{};
   }
   nl.x_build = s.x;
   nl.build_step = s.step;
   nl.build_lo = nl.build_hi = n ? s.x[0] : Vec3{};
   for (std::size_t k = 1; k < n; ++k) {
-    nl.build_lo = {std::min(nl.build_lo.x, s.x[k].x), std::min(nl.build_lo.y, s.x[k].y), std::min(nl.build_lo.z, s.x[k].z)};
-    nl.build_hi = {std::max(nl.build_hi.x, s.x[k].x), std::max(nl.build_hi.y, s.x[k].y), std::max(nl.build_hi.z, s.x[k].z)};
+    nl.build_lo = {std::min(nl.build_lo.x, s.x[k].x), std::min(nl.build_lo.y, s.x[k].y),
+                   std::min(nl.build_lo.z, s.x[k].z)};
+    nl.build_hi = {std::max(nl.build_hi.x, s.x[k].x), std::max(nl.build_hi.y, s.x[k].y),
+                   std::max(nl.build_hi.z, s.x[k].z)};
   }
   nl.builds = s.nl.builds + 1;
   s.nl = std::move(nl);

@@ -75,8 +75,8 @@ void add_bond_json(nlohmann::json& j, const Model& model, const State& s, const 
 }
 
 // The human summary and the report section of a finished (or interrupted) run.
-void describe_run(report::StudyResult& r, const DemSpec& spec, const State& s, const Summary& sum,
-                  const DemSeries& ser, const BulkMeasures& bulk, bool bonded) {
+void describe_run(report::StudyResult& r, const DemSpec& spec, const State& s, const Summary& sum, const DemSeries& ser,
+                  const BulkMeasures& bulk, bool bonded) {
   const Model& model = spec.model;
   const nlohmann::json& j = r.json;
   const double cpp = j["contacts_per_particle"].get<double>(), ps = j["particle_steps_per_s"].get<double>();
@@ -133,8 +133,8 @@ void describe_run(report::StudyResult& r, const DemSpec& spec, const State& s, c
 }
 
 // The figures and tables of a run as files (after the frames and checkpoints the observer wrote).
-void write_run_files(io::OutputDir& out, bool png, const Model& model, const State& s,
-                     const DemSeries& ser, const BulkMeasures& bulk, bool bonded) {
+void write_run_files(io::OutputDir& out, bool png, const Model& model, const State& s, const DemSeries& ser,
+                     const BulkMeasures& bulk, bool bonded) {
   out.write_svg("energy.svg", energy_figure(ser).svg(), png);
   out.write_svg("contacts.svg", contacts_figure(ser).svg(), png);
   if (!model.meshes.empty()) out.write_svg("mesh_loads.svg", mesh_loads_figure(ser, model).svg(), png);

@@ -12,13 +12,13 @@
 
 #include <fmt/format.h>
 
+#include "dem/spec_motion.hpp"
+#include "spec_internal.hpp"
 #include "tdk/dem/bench_case.hpp"
 #include "tdk/dem/contact_models.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/insertion.hpp"
 #include "tdk/dem/stl.hpp"
-#include "spec_internal.hpp"
-#include "dem/spec_motion.hpp"
 
 namespace tdk::dem {
 
@@ -46,7 +46,8 @@ struct MemoryLimit {
   double bytes = 0.0;
   bool from_key = false;
   std::string text() const {
-    return fmt::format("{:.3g} GB ({})", bytes / 1e9, from_key ? "max_memory_GB" : "this machine's memory; set max_memory_GB to change");
+    return fmt::format("{:.3g} GB ({})", bytes / 1e9,
+                       from_key ? "max_memory_GB" : "this machine's memory; set max_memory_GB to change");
   }
 };
 
@@ -65,9 +66,11 @@ bool fits_memory(io::Section& sec, const std::string& key, double more, std::siz
                  const std::string& what) {
   const double bytes = (more + static_cast<double>(have)) * kBytesPerParticle;
   if (bytes <= lim.bytes) return true;
-  sec.problem(key, fmt::format("{} {:.4g} particles: the run would need about {:.3g} GB ({:.0f} B per particle), more than {}",
-                               what, more, bytes / 1e9, kBytesPerParticle, lim.text()),
-              "make fewer or larger particles, or raise max_memory_GB if the machine has the memory");
+  sec.problem(
+      key,
+      fmt::format("{} {:.4g} particles: the run would need about {:.3g} GB ({:.0f} B per particle), more than {}", what,
+                  more, bytes / 1e9, kBytesPerParticle, lim.text()),
+      "make fewer or larger particles, or raise max_memory_GB if the machine has the memory");
   return false;
 }
 
@@ -89,7 +92,8 @@ void check_times(io::Section& s, const DemSpec& d) {
   }
   const double steps = d.duration / dt;
   if (!(steps <= kMaxSteps)) {
-    s.problem("duration_s", fmt::format("{:g} s at time_step_s = {:g} s is {:.3g} steps, more than 2^62", d.duration, dt, steps),
+    s.problem("duration_s",
+              fmt::format("{:g} s at time_step_s = {:g} s is {:.3g} steps, more than 2^62", d.duration, dt, steps),
               "shorten the run or raise time_step_s");
     return;
   }
@@ -100,9 +104,11 @@ void check_times(io::Section& s, const DemSpec& d) {
   }
   const auto interval = [&](const char* key, double v, bool zero_ok) {
     if (zero_ok && v == 0.0) return;
-    if (!std::isfinite(v)) s.problem(key, "is not finite");
+    if (!std::isfinite(v))
+      s.problem(key, "is not finite");
     else if (v < 0.5 * dt)
-      s.problem(key, fmt::format("{:g} s is shorter than half the time step {:g} s", v, dt), fmt::format("{} >= {:g}", key, dt));
+      s.problem(key, fmt::format("{:g} s is shorter than half the time step {:g} s", v, dt),
+                fmt::format("{} >= {:g}", key, dt));
     else if (v > d.duration * (1.0 + 1e-9))
       s.problem(key, fmt::format("{:g} s is longer than the run (duration_s = {:g} s)", v, d.duration),
                 fmt::format("{} <= {:g}", key, d.duration));
@@ -110,7 +116,8 @@ void check_times(io::Section& s, const DemSpec& d) {
   interval("record_interval_s", d.record_interval, false);
   interval("output_interval_s", d.output_interval, true);
   if (d.checkpoint_every > std::llround(steps))
-    s.problem("checkpoint_every_steps", fmt::format("{} steps is longer than the run ({} steps)", d.checkpoint_every, std::llround(steps)),
+    s.problem("checkpoint_every_steps",
+              fmt::format("{} steps is longer than the run ({} steps)", d.checkpoint_every, std::llround(steps)),
               "0 (a checkpoint at the end only) or fewer steps");
 }
 
@@ -119,23 +126,29 @@ void check_times(io::Section& s, const DemSpec& d) {
 // ---- model keys: the one place where a pair's contact-model keys are read ----
 void parse_pair_models(io::Section& s, PairParams& p, const PairParams* defaults) {
   // Defaults: the caller's pair (a study that ships a calibrated set), else dem's own.
-  const auto def_law = [&](auto law, const std::vector<std::string>& names) { return names[static_cast<std::size_t>(law)]; };
+  const auto def_law = [&](auto law, const std::vector<std::string>& names) {
+    return names[static_cast<std::size_t>(law)];
+  };
   // The laws by keyword (the table of contact_models.hpp); damping: the normal law's default unless named.
   static const std::vector<std::string> normals = normal_keywords(), rollings = rolling_keywords(),
                                         dampings = damping_keywords();
-  p.normal = law_of<NormalModel>(normals, s.choice("normal", normals, defaults ? def_law(defaults->normal, normals) : "hertz"))
-                 .value_or(NormalModel::kHertz);
+  p.normal =
+      law_of<NormalModel>(normals, s.choice("normal", normals, defaults ? def_law(defaults->normal, normals) : "hertz"))
+          .value_or(NormalModel::kHertz);
   const std::string rolling = s.choice("rolling", rollings, defaults ? def_law(defaults->rolling, rollings) : "none");
   p.rolling = law_of<RollingModel>(rollings, rolling).value_or(RollingModel::kNone);
-  p.damping = s.has("damping") ? law_of<DampingModel>(dampings, s.choice("damping", dampings, dampings[0])).value_or(DampingModel::kAuto)
-                               : DampingModel::kAuto;
+  p.damping =
+      s.has("damping")
+          ? law_of<DampingModel>(dampings, s.choice("damping", dampings, dampings[0])).value_or(DampingModel::kAuto)
+          : DampingModel::kAuto;
   // Whose definitions of lever arm, history rotation, Coulomb test and CDT size (docs/dem-models.md).
-  p.conventions = s.choice("conventions", {"tdk", "liggghts"}, "tdk") == "liggghts" ? Conventions::kLiggghts : Conventions::kTdk;
+  p.conventions =
+      s.choice("conventions", {"tdk", "liggghts"}, "tdk") == "liggghts" ? Conventions::kLiggghts : Conventions::kTdk;
   p.restitution = s.number("restitution", defaults ? std::optional<double>(defaults->restitution) : std::nullopt,
                            io::Bounds{0.0, 1.0, true, false});
   p.friction = s.number("friction", defaults ? defaults->friction : 0.5, io::Bounds::non_negative());
   p.rolling_friction = s.number("rolling_friction",
-                                defaults ? std::optional<double>(defaults->rolling_friction)
+                                defaults            ? std::optional<double>(defaults->rolling_friction)
                                 : rolling == "none" ? std::optional<double>(0.0)
                                                     : std::nullopt,
                                 io::Bounds::non_negative());
@@ -147,18 +160,24 @@ void parse_pair_models(io::Section& s, PairParams& p, const PairParams* defaults
     p.linear.allow_tension = s.boolean("allow_tension", false);
   }
   if (p.normal == NormalModel::kJkr)
-    p.jkr.work_of_adhesion = s.quantity("work_of_adhesion_J_per_m2", units::J_per_m2, std::nullopt, io::Bounds::positive());
+    p.jkr.work_of_adhesion =
+        s.quantity("work_of_adhesion_J_per_m2", units::J_per_m2, std::nullopt, io::Bounds::positive());
   if (p.normal == NormalModel::kEepa) {
     // Thakur et al. 2014; k1 in N/m^n (0 or absent: from E*, see EepaNormal).
     p.eepa.n = s.number("slope_exponent", defaults ? defaults->eepa.n : 1.5, io::Bounds{1.0, 3.0, false, false});
     p.eepa.chi = s.number("tensile_exponent", defaults ? defaults->eepa.chi : 1.5, io::Bounds{0.0, 3.0, true, false});
     p.eepa.k1 = s.number("k1_N_per_m_n", 0.0, io::Bounds::non_negative());
-    p.eepa.plasticity_ratio = s.number("plasticity_ratio", defaults ? defaults->eepa.plasticity_ratio : 0.5, io::Bounds{0.0, 1.0, false, true});
-    p.eepa.f0 = s.quantity("constant_pull_off_force_N", units::N, defaults ? defaults->eepa.f0 : 0.0, io::Bounds{-INFINITY, 0.0, false, false});
-    p.eepa.surface_energy = s.quantity("surface_energy_J_per_m2", units::J_per_m2, defaults ? defaults->eepa.surface_energy : 0.0, io::Bounds::non_negative());
-    p.eepa.tangential_stiffness_multiplier = s.number("tangential_stiffness_multiplier", 1.0, io::Bounds::non_negative());
+    p.eepa.plasticity_ratio = s.number("plasticity_ratio", defaults ? defaults->eepa.plasticity_ratio : 0.5,
+                                       io::Bounds{0.0, 1.0, false, true});
+    p.eepa.f0 = s.quantity("constant_pull_off_force_N", units::N, defaults ? defaults->eepa.f0 : 0.0,
+                           io::Bounds{-INFINITY, 0.0, false, false});
+    p.eepa.surface_energy = s.quantity("surface_energy_J_per_m2", units::J_per_m2,
+                                       defaults ? defaults->eepa.surface_energy : 0.0, io::Bounds::non_negative());
+    p.eepa.tangential_stiffness_multiplier =
+        s.number("tangential_stiffness_multiplier", 1.0, io::Bounds::non_negative());
     if (p.eepa.n != 1.0 && p.eepa.n != 1.5 && !(p.eepa.k1 > 0.0))
-      s.problem("k1_N_per_m_n", fmt::format("slope_exponent {} needs k1_N_per_m_n (E* gives k1 only for n = 1 or 1.5)", p.eepa.n));
+      s.problem("k1_N_per_m_n",
+                fmt::format("slope_exponent {} needs k1_N_per_m_n (E* gives k1 only for n = 1 or 1.5)", p.eepa.n));
   }
   if (p.rolling == RollingModel::kEpsd) {
     p.epsd.mu_r = p.rolling_friction;
@@ -184,19 +203,23 @@ void parse_meshes(io::Section& s, const std::map<std::string, int>& mats, const 
     const auto pv = ms.quantities("pivot_mm", units::mm, std::vector<double>{0, 0, 0}, {}, 3, 3);
     const Eigen::Vector3d pivot = pv.size() == 3 ? Eigen::Vector3d(pv[0], pv[1], pv[2]) + offset : offset;
     const auto vel = ms.quantities("velocity_mm_per_s", units::mm_per_s, std::vector<double>{0, 0, 0}, {}, 3, 3);
-    const auto om = ms.quantities("angular_velocity_r_per_min", units::r_per_min, std::vector<double>{0, 0, 0}, {}, 3, 3);
+    const auto om =
+        ms.quantities("angular_velocity_r_per_min", units::r_per_min, std::vector<double>{0, 0, 0}, {}, 3, 3);
     const double dur = ms.quantity("motion_duration_s", units::s, 1e30, io::Bounds::positive());
     // dem-walls: a programme of segments or a time table (spec_motion.hpp) instead of the one segment.
-    const bool one_segment = ms.has("velocity_mm_per_s") || ms.has("angular_velocity_r_per_min") || ms.has("motion_duration_s");
+    const bool one_segment =
+        ms.has("velocity_mm_per_s") || ms.has("angular_velocity_r_per_min") || ms.has("motion_duration_s");
     std::optional<PrescribedMotion> prescribed = parse_prescribed_motion(ms, pivot, base);
     if (prescribed && one_segment)
-      ms.problem("velocity_mm_per_s", "give either velocity_mm_per_s / angular_velocity_r_per_min / motion_duration_s "
-                                      "or a [[...segment]] programme or motion table, not both");
+      ms.problem("velocity_mm_per_s",
+                 "give either velocity_mm_per_s / angular_velocity_r_per_min / motion_duration_s "
+                 "or a [[...segment]] programme or motion table, not both");
     PrescribedMotion motion;
-    if (prescribed) motion = *prescribed;
+    if (prescribed)
+      motion = *prescribed;
     else if (vel.size() == 3 && om.size() == 3 && (vel[0] || vel[1] || vel[2] || om[0] || om[1] || om[2]))
-      motion = PrescribedMotion::programme({{dur, Eigen::Vector3d(vel[0], vel[1], vel[2]), Eigen::Vector3d(om[0], om[1], om[2])}},
-                                           pivot);
+      motion = PrescribedMotion::programme(
+          {{dur, Eigen::Vector3d(vel[0], vel[1], vel[2]), Eigen::Vector3d(om[0], om[1], om[2])}}, pivot);
     else
       motion = PrescribedMotion::programme({}, pivot);
     if (mat < 0) continue;
@@ -245,7 +268,8 @@ void parse_particles(io::Section& sec, const std::map<std::string, int>& mats, c
         TriangleMesh mesh = read_stl(f, unit == "mm" ? 1e-3 : 1.0);
         transform(mesh, Eigen::Matrix3d::Identity(), Eigen::Vector3d(off.x, off.y, off.z));
         const ClosedCheck c = check_closed(mesh, build_topology(mesh));
-        if (c.closed) region_mesh = std::move(mesh);
+        if (c.closed)
+          region_mesh = std::move(mesh);
         else
           sec.problem("mesh_file",
                       fmt::format("{}: a mesh with holes where a closed one is needed (to fill it with particles): {}",
@@ -264,19 +288,23 @@ void parse_particles(io::Section& sec, const std::map<std::string, int>& mats, c
       const double hc = sec.quantity("height_mm", units::mm, std::nullopt, io::Bounds::positive());
       fs.region = Region::cylinder(base, {0, 0, 1}, rc, hc);
     }
-    const std::string dist = sec.choice("size_distribution", {"constant", "uniform", "normal", "lognormal"}, "constant");
+    const std::string dist =
+        sec.choice("size_distribution", {"constant", "uniform", "normal", "lognormal"}, "constant");
     if (dist == "constant") {
       fs.sizes = SizeDistribution::constant(sec.quantity("radius_mm", units::mm, std::nullopt, io::Bounds::positive()));
     } else {
       const double lo = sec.quantity("radius_min_mm", units::mm, std::nullopt, io::Bounds::positive());
       const double hi = sec.quantity("radius_max_mm", units::mm, std::nullopt, io::Bounds::positive());
-      if (dist == "uniform") fs.sizes = SizeDistribution::uniform(lo, hi);
+      if (dist == "uniform")
+        fs.sizes = SizeDistribution::uniform(lo, hi);
       else {
-        const double mid = sec.quantity(dist == "normal" ? "radius_mean_mm" : "radius_median_mm", units::mm, std::nullopt,
-                                        io::Bounds::positive());
-        const double sd = dist == "normal" ? sec.quantity("radius_sd_mm", units::mm, std::nullopt, io::Bounds::positive())
-                                           : sec.number("log_sd", std::nullopt, io::Bounds::positive());
-        fs.sizes = dist == "normal" ? SizeDistribution::normal(mid, sd, lo, hi) : SizeDistribution::lognormal(mid, sd, lo, hi);
+        const double mid = sec.quantity(dist == "normal" ? "radius_mean_mm" : "radius_median_mm", units::mm,
+                                        std::nullopt, io::Bounds::positive());
+        const double sd = dist == "normal"
+                              ? sec.quantity("radius_sd_mm", units::mm, std::nullopt, io::Bounds::positive())
+                              : sec.number("log_sd", std::nullopt, io::Bounds::positive());
+        fs.sizes =
+            dist == "normal" ? SizeDistribution::normal(mid, sd, lo, hi) : SizeDistribution::lognormal(mid, sd, lo, hi);
       }
     }
     for (const auto& e : fs.sizes.validate()) sec.problem("size_distribution", e);
@@ -317,8 +345,10 @@ void parse_particles(io::Section& sec, const std::map<std::string, int>& mats, c
   double points = 1.0;
   for (const auto& [l, h] : {std::pair{lo.x, hi.x}, std::pair{lo.y, hi.y}, std::pair{lo.z, hi.z}}) {
     if (!std::isfinite(l + m0 + a) || l + m0 + a == l + m0) {
-      sec.problem("spacing_mm", fmt::format("spacing {:g} mm does not advance at a coordinate of {:g} mm (below the "
-                                            "resolution of a double there)", a * 1e3, l * 1e3),
+      sec.problem("spacing_mm",
+                  fmt::format("spacing {:g} mm does not advance at a coordinate of {:g} mm (below the "
+                              "resolution of a double there)",
+                              a * 1e3, l * 1e3),
                   "place the lattice nearer the origin");
       return;
     }
@@ -398,7 +428,8 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
     if (given[static_cast<std::size_t>(a) * nm + static_cast<std::size_t>(b)])
       ps.problem("materials", fmt::format("pair {}-{} given twice", names[0], names[1]));
     p.e_star = effective_modulus(m.materials[static_cast<std::size_t>(a)], m.materials[static_cast<std::size_t>(b)]);
-    p.g_star = effective_shear_modulus(m.materials[static_cast<std::size_t>(a)], m.materials[static_cast<std::size_t>(b)]);
+    p.g_star =
+        effective_shear_modulus(m.materials[static_cast<std::size_t>(a)], m.materials[static_cast<std::size_t>(b)]);
     m.pair(a, b) = p;
     m.pair(b, a) = p;
     given[static_cast<std::size_t>(a) * nm + static_cast<std::size_t>(b)] = 1;
@@ -412,23 +443,28 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
     w.point = vec3(ws.quantities("point_mm", units::mm, std::nullopt, {}, 3, 3));
     w.normal = vec3(ws.numbers("normal", std::nullopt, {}, 3, 3));
     const double nn = norm(w.normal);
-    if (nn > 0) w.normal *= 1.0 / nn;
-    else ws.problem("normal", "must not be zero");
+    if (nn > 0)
+      w.normal *= 1.0 / nn;
+    else
+      ws.problem("normal", "must not be zero");
     w.material = material_index(ws, "material", ws.string("material"), mats);
     w.motion.velocity = vec3(ws.quantities("velocity_m_per_s", units::m_per_s, std::vector<double>{0, 0, 0}, {}, 3, 3));
     w.motion.start_s = ws.quantity("motion_start_s", units::s, 0.0, io::Bounds::non_negative());
-    w.motion.stop_s = ws.quantity("motion_stop_s", units::s, std::numeric_limits<double>::infinity(), io::Bounds::non_negative());
+    w.motion.stop_s =
+        ws.quantity("motion_stop_s", units::s, std::numeric_limits<double>::infinity(), io::Bounds::non_negative());
     w.motion.amplitude = vec3(ws.quantities("amplitude_mm", units::mm, std::vector<double>{0, 0, 0}, {}, 3, 3));
     w.motion.frequency_hz = ws.quantity("frequency_Hz", units::Hz, 0.0, io::Bounds::non_negative());
     // dem-walls: translation and rotation about pivot_mm (default point_mm) by a programme or a time
     // table, as for meshes; it replaces the translation keys above.
-    const auto pv = ws.quantities("pivot_mm", units::mm, std::vector<double>{w.point.x, w.point.y, w.point.z}, {}, 3, 3);
+    const auto pv =
+        ws.quantities("pivot_mm", units::mm, std::vector<double>{w.point.x, w.point.y, w.point.z}, {}, 3, 3);
     const Eigen::Vector3d pivot = pv.size() == 3 ? Eigen::Vector3d(pv[0], pv[1], pv[2]) : Eigen::Vector3d::Zero();
     if (auto pm = parse_prescribed_motion(ws, pivot, base_dir)) {
       for (const char* k : {"velocity_m_per_s", "motion_start_s", "motion_stop_s", "amplitude_mm", "frequency_Hz"})
         if (ws.has(k))
-          ws.problem(k, "give either the translation keys (velocity_m_per_s, motion_start_s, motion_stop_s, amplitude_mm, "
-                        "frequency_Hz) or a [[...segment]] programme or motion table, not both");
+          ws.problem(k,
+                     "give either the translation keys (velocity_m_per_s, motion_start_s, motion_stop_s, amplitude_mm, "
+                     "frequency_Hz) or a [[...segment]] programme or motion table, not both");
       w.motion.prescribed = std::move(*pm);
     }
     if (w.material < 0) w.material = 0;
@@ -443,7 +479,8 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
   const MemoryLimit lim = memory_limit(s);
   for (auto ps : s.sections("particles")) parse_particles(ps, mats, base_dir, rng, lim, d.particles);
   parse_bonded(s, mats, base_dir, d);  // bond materials, chains, bonds (bond_spec.cpp)
-  if (d.particles.empty()) s.problem("particles", "no particles", "add a [[dem.particles]] table (kind = \"csv\" or \"lattice\")");
+  if (d.particles.empty())
+    s.problem("particles", "no particles", "add a [[dem.particles]] table (kind = \"csv\" or \"lattice\")");
 
   // --- Every material pair that can meet must have contact parameters ---
   std::vector<char> used(nm, 0);
@@ -455,8 +492,10 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
     for (std::size_t b = a; b < nm; ++b) {
       const bool meets = (used[a] && used[b]) || (used[a] && wall_mat[b]) || (used[b] && wall_mat[a]);
       if (meets && !given[a * nm + b])
-        s.problem("pair", fmt::format("no contact parameters for materials '{}' and '{}'", m.materials[a].name, m.materials[b].name),
-                  fmt::format("add [[dem.pair]] materials = [\"{}\", \"{}\"]", m.materials[a].name, m.materials[b].name));
+        s.problem(
+            "pair",
+            fmt::format("no contact parameters for materials '{}' and '{}'", m.materials[a].name, m.materials[b].name),
+            fmt::format("add [[dem.pair]] materials = [\"{}\", \"{}\"]", m.materials[a].name, m.materials[b].name));
       if (!given[a * nm + b]) {  // never used: keep the table well-defined
         PairParams& p = m.pair(static_cast<int>(a), static_cast<int>(b));
         p.restitution = 1.0;
@@ -475,8 +514,8 @@ DemSpec parse_dem_spec(io::Section root, const std::filesystem::path& base_dir, 
 }
 
 std::uint64_t checkpoint_tag(const DemSpec& d) {
-  std::string key = fmt::format("{}|{}|{}|{}|{}", d.particles.size(), d.model.dt, d.model.skin, d.model.materials.size(),
-                                d.model.walls.size());
+  std::string key = fmt::format("{}|{}|{}|{}|{}", d.particles.size(), d.model.dt, d.model.skin,
+                                d.model.materials.size(), d.model.walls.size());
   for (const auto& p : d.particles) key += fmt::format("|{}", p.radius);
   key += fmt::format("|bonds {}|holds {}", d.bonds.size(), d.model.bonded.holds.size());
   for (const auto& m : d.model.meshes) key += "|mesh " + m.name;  // mesh histories are keyed by index
@@ -494,9 +533,10 @@ std::vector<std::string> validate_dem_spec(const DemSpec& d, io::Section root) {
   const double cutoff = 2.0 * rmax + m.skin + m.max_gap;
   const double smallest = std::min({ext.x, ext.y, ext.z});
   if (cutoff > smallest)
-    s.problem("domain_min_mm", fmt::format("the largest particle (diameter {:g} mm) plus the skin ({:g} mm) exceeds the "
-                                           "smallest domain extent ({:g} mm): the cell grid cannot hold it",
-                                           2e3 * rmax, m.skin * 1e3, smallest * 1e3),
+    s.problem("domain_min_mm",
+              fmt::format("the largest particle (diameter {:g} mm) plus the skin ({:g} mm) exceeds the "
+                          "smallest domain extent ({:g} mm): the cell grid cannot hold it",
+                          2e3 * rmax, m.skin * 1e3, smallest * 1e3),
               "enlarge the domain or reduce the particle radius / skin");
   // Time step against the Rayleigh time (EDEM's rule: 20 %) and the Hertz collision time.
   State probe;
@@ -508,15 +548,20 @@ std::vector<std::string> validate_dem_spec(const DemSpec& d, io::Section root) {
   }
   const TimeStepCheck c = check_time_step(m, probe, d.impact_speed);
   if (c.fraction > 1.0 && !d.allow_large_time_step)
-    s.problem("time_step_s", fmt::format("time step {:g} s exceeds the Rayleigh time {:g} s of the smallest particle "
-                                         "({:.0f} %): the run would be unstable", m.dt, c.rayleigh_s, 100 * c.fraction),
-              fmt::format("use time_step_s <= {:.3g} (20 % of it), or set allow_large_time_step = true", 0.2 * c.rayleigh_s));
+    s.problem(
+        "time_step_s",
+        fmt::format("time step {:g} s exceeds the Rayleigh time {:g} s of the smallest particle "
+                    "({:.0f} %): the run would be unstable",
+                    m.dt, c.rayleigh_s, 100 * c.fraction),
+        fmt::format("use time_step_s <= {:.3g} (20 % of it), or set allow_large_time_step = true", 0.2 * c.rayleigh_s));
   else if (c.fraction > 0.2)
-    warnings.push_back(fmt::format("time step is {:.0f} % of the Rayleigh time {:.3g} s (more than 20 %)", 100 * c.fraction, c.rayleigh_s));
+    warnings.push_back(fmt::format("time step is {:.0f} % of the Rayleigh time {:.3g} s (more than 20 %)",
+                                   100 * c.fraction, c.rayleigh_s));
   check_bond_time_step(d, s, warnings);
   if (c.steps_per_collision < 20)
-    warnings.push_back(fmt::format("only {:.1f} steps per Hertz collision at {:g} m/s (t_c = {:.3g} s): forces are under-resolved",
-                                   c.steps_per_collision, d.impact_speed, c.hertz_s));
+    warnings.push_back(
+        fmt::format("only {:.1f} steps per Hertz collision at {:g} m/s (t_c = {:.3g} s): forces are under-resolved",
+                    c.steps_per_collision, d.impact_speed, c.hertz_s));
   return warnings;
 }
 

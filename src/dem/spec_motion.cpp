@@ -68,7 +68,8 @@ std::optional<PrescribedMotion> parse_prescribed_motion(io::Section& s, const Ei
       MotionSegment m;
       m.duration = g.quantity("duration_s", units::s, std::nullopt, io::Bounds::positive());
       m.velocity = eig3(g.quantities("velocity_mm_per_s", units::mm_per_s, std::vector<double>{0, 0, 0}, {}, 3, 3));
-      m.omega = eig3(g.quantities("angular_velocity_r_per_min", units::r_per_min, std::vector<double>{0, 0, 0}, {}, 3, 3));
+      m.omega =
+          eig3(g.quantities("angular_velocity_r_per_min", units::r_per_min, std::vector<double>{0, 0, 0}, {}, 3, 3));
       out.push_back(m);
     }
     PrescribedMotion pm = PrescribedMotion::programme(std::move(out), pivot);

@@ -65,7 +65,9 @@ TriangleMesh parse_binary(std::string_view b, const std::string& name, double sc
       for (int d = 0; d < 3; ++d) {
         const float c = read_f32(rec + 12 + 12 * v + 4 * d);
         if (!std::isfinite(c))
-          fail(name, 0, fmt::format("facet {} (of {}) has a non-finite coordinate (vertex {}, component {})", f + 1, n, v + 1, "xyz"[d]));
+          fail(name, 0,
+               fmt::format("facet {} (of {}) has a non-finite coordinate (vertex {}, component {})", f + 1, n, v + 1,
+                           "xyz"[d]));
         x[d] = static_cast<double>(c) * scale;
       }
       m.vertices.push_back(x);
@@ -100,13 +102,14 @@ TriangleMesh parse_ascii(std::string_view text, const std::string& name, double 
   TriangleMesh m;
   m.name = name;
   Tokens tk{text};
-  tk.next();  // "solid"
+  tk.next();          // "solid"
   tk.rest_of_line();  // solid name
   auto expect = [&](std::string_view want) {
     const std::string_view got = tk.next();
     if (got != want)
-      fail(name, tk.line, got.empty() ? fmt::format("the file ends where '{}' was expected", want)
-                                      : fmt::format("expected '{}', found '{}'", want, got));
+      fail(name, tk.line,
+           got.empty() ? fmt::format("the file ends where '{}' was expected", want)
+                       : fmt::format("expected '{}', found '{}'", want, got));
   };
   auto number = [&](const char* what) {
     const std::string_view t = tk.next();
@@ -130,16 +133,19 @@ TriangleMesh parse_ascii(std::string_view text, const std::string& name, double 
     for (int v = 0; v < 3; ++v) {
       const std::string_view vw = tk.next();
       if (vw != "vertex")
-        fail(name, tk.line, vw == "endloop" ? fmt::format("facet {} has {} vertices, 3 are needed", m.triangles.size() + 1, v)
-                                            : fmt::format("expected 'vertex', found '{}'", vw));
+        fail(name, tk.line,
+             vw == "endloop" ? fmt::format("facet {} has {} vertices, 3 are needed", m.triangles.size() + 1, v)
+                             : fmt::format("expected 'vertex', found '{}'", vw));
       Eigen::Vector3d x;
       for (int d = 0; d < 3; ++d) x[d] = number("a vertex coordinate") * scale;
       m.vertices.push_back(x);
     }
     const std::string_view e = tk.next();
     if (e != "endloop")
-      fail(name, tk.line, e == "vertex" ? fmt::format("facet {} has more than 3 vertices (only triangles are STL)", m.triangles.size() + 1)
-                                        : fmt::format("expected 'endloop', found '{}'", e));
+      fail(name, tk.line,
+           e == "vertex"
+               ? fmt::format("facet {} has more than 3 vertices (only triangles are STL)", m.triangles.size() + 1)
+               : fmt::format("expected 'endloop', found '{}'", e));
     expect("endfacet");
     m.triangles.push_back({base, base + 1, base + 2});
   }
@@ -161,15 +167,19 @@ TriangleMesh parse_stl(std::string_view bytes, const std::string& name, double s
   if (bytes.substr(i, 5) == "solid") {
     // Binary files starting with "solid" whose size is off are truncated binaries: say so.
     if (bytes.find('\0') != std::string_view::npos && bytes.size() >= 84)
-      fail(name, 0, fmt::format("binary STL of {} bytes, but its header announces {} facets ({} bytes)", bytes.size(),
-                                read_u32(bytes.data() + 80), 84 + 50ull * read_u32(bytes.data() + 80)),
+      fail(name, 0,
+           fmt::format("binary STL of {} bytes, but its header announces {} facets ({} bytes)", bytes.size(),
+                       read_u32(bytes.data() + 80), 84 + 50ull * read_u32(bytes.data() + 80)),
            "the file is truncated or damaged; export it again");
     return parse_ascii(bytes, name, scale);
   }
   if (bytes.size() < 84)
-    fail(name, 0, fmt::format("{} bytes is too short for a binary STL (84-byte header) and it does not start with 'solid'", bytes.size()));
-  fail(name, 0, fmt::format("binary STL of {} bytes, but its header announces {} facets ({} bytes)", bytes.size(),
-                            read_u32(bytes.data() + 80), 84 + 50ull * read_u32(bytes.data() + 80)),
+    fail(name, 0,
+         fmt::format("{} bytes is too short for a binary STL (84-byte header) and it does not start with 'solid'",
+                     bytes.size()));
+  fail(name, 0,
+       fmt::format("binary STL of {} bytes, but its header announces {} facets ({} bytes)", bytes.size(),
+                   read_u32(bytes.data() + 80), 84 + 50ull * read_u32(bytes.data() + 80)),
        "the file is truncated or damaged; export it again");
 }
 

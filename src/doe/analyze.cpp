@@ -17,7 +17,8 @@ using nlohmann::json;
 
 Table coef_table(const doe::RegressionResult& r) {
   Table t({"term", "estimate", "std_error", "t", "p", "ci95_low", "ci95_high", "vif"});
-  for (const auto& c : r.coefficients) t.add_row({c.term, c.estimate, c.std_error, c.t, c.p, c.ci_low, c.ci_high, c.vif});
+  for (const auto& c : r.coefficients)
+    t.add_row({c.term, c.estimate, c.std_error, c.t, c.p, c.ci_low, c.ci_high, c.vif});
   return t;
 }
 
@@ -30,7 +31,8 @@ Table anova_table(const std::vector<doe::AnovaRow>& rows) {
 json anova_json(const std::vector<doe::AnovaRow>& rows) {
   json a = json::array();
   for (const auto& r : rows)
-    a.push_back({{"source", r.source}, {"ss", num(r.ss)}, {"df", r.df}, {"ms", num(r.ms)}, {"f", num(r.f)}, {"p", num(r.p)}});
+    a.push_back(
+        {{"source", r.source}, {"ss", num(r.ss)}, {"df", r.df}, {"ms", num(r.ms)}, {"f", num(r.f)}, {"p", num(r.p)}});
   return a;
 }
 
@@ -43,7 +45,7 @@ std::vector<doe::ResponseGoal> resolve_goals(const AnalyzeSpec& s, const Data& d
     if (!s.goals[i].has_upper || defaults_only) g.upper = d.y[i].maxCoeff();
     if (!(g.upper > g.lower) && g.goal != doe::Goal::kNone)
       throw InputError(tdk::Problem{s.data_name, 0, 0, fmt::format("optimize.{}", g.response),
-                               fmt::format("upper {:g} must exceed lower {:g}", g.upper, g.lower), ""});
+                                    fmt::format("upper {:g} must exceed lower {:g}", g.upper, g.lower), ""});
     out.push_back(g);
   }
   return out;
@@ -62,10 +64,19 @@ json optimum_json(const AnalyzeSpec& s, const Data& d, const std::vector<doe::Re
     pred[goals[r].response] = o.y[r];
     des[goals[r].response] = o.d[r];
     const auto iv = doe::prediction_interval(fits[r], o.x_coded.data(), s.confirmation_runs, s.alpha);
-    conf.push_back({{"response", goals[r].response}, {"runs", s.confirmation_runs}, {"predicted", iv.fit},
-                    {"se", iv.se}, {"low", iv.low}, {"high", iv.high}, {"level", 1 - s.alpha}});
-    gl.push_back({{"response", goals[r].response}, {"goal", doe::to_string(goals[r].goal)}, {"lower", goals[r].lower},
-                  {"upper", goals[r].upper}, {"target", goals[r].target}, {"weight", goals[r].weight},
+    conf.push_back({{"response", goals[r].response},
+                    {"runs", s.confirmation_runs},
+                    {"predicted", iv.fit},
+                    {"se", iv.se},
+                    {"low", iv.low},
+                    {"high", iv.high},
+                    {"level", 1 - s.alpha}});
+    gl.push_back({{"response", goals[r].response},
+                  {"goal", doe::to_string(goals[r].goal)},
+                  {"lower", goals[r].lower},
+                  {"upper", goals[r].upper},
+                  {"target", goals[r].target},
+                  {"weight", goals[r].weight},
                   {"importance", goals[r].importance}});
   }
   j["coded"] = coded;
@@ -151,8 +162,14 @@ Table range_table(const doe::RangeResult& ra) {
 json range_factors_json(const doe::RangeResult& ra) {
   json fj = json::array();
   for (const auto& f : ra.factors)
-    fj.push_back({{"factor", f.factor}, {"levels", f.level_values}, {"K", f.sum}, {"k", f.k}, {"R", f.R},
-                  {"rank", f.rank}, {"best_level_larger", f.best_larger + 1}, {"best_level_smaller", f.best_smaller + 1},
+    fj.push_back({{"factor", f.factor},
+                  {"levels", f.level_values},
+                  {"K", f.sum},
+                  {"k", f.k},
+                  {"R", f.R},
+                  {"rank", f.rank},
+                  {"best_level_larger", f.best_larger + 1},
+                  {"best_level_smaller", f.best_smaller + 1},
                   {"best_value_larger", f.level_values[static_cast<std::size_t>(f.best_larger)]},
                   {"best_value_smaller", f.level_values[static_cast<std::size_t>(f.best_smaller)]}});
   return fj;
@@ -170,23 +187,26 @@ void sn_analysis(Analysis& an, std::size_t r, const std::string& kind, json& rj)
     const auto& reps = d.reps[r][static_cast<std::size_t>(i)];
     if (type == doe::SnType::kNominalBetter && reps.size() < 2)
       throw InputError(tdk::Problem{s.data_name, 0, 0, "sn." + s.responses[r],
-                               "a nominal-the-better S/N ratio needs replicates of each run",
-                               "list the replicate columns in [replicates]"});
+                                    "a nominal-the-better S/N ratio needs replicates of each run",
+                                    "list the replicate columns in [replicates]"});
     eta(i) = doe::sn_ratio(type, reps);
     if (!std::isfinite(eta(i)))
       throw InputError(tdk::Problem{s.data_name, 0, 0, fmt::format("row {}, column {}", i + 1, s.responses[r]),
-                               "the S/N ratio is not finite here (zero value or zero spread)", ""});
+                                    "the S/N ratio is not finite here (zero value or zero spread)", ""});
   }
   const auto sa = doe::range_analysis(d.x, eta, s.names, s.responses[r] + " S/N", s.pool);
-  json sj = {{"type", kind}, {"per_run_dB", std::vector<double>(eta.data(), eta.data() + eta.size())},
-             {"best", sa.best_larger}, {"order", sa.order}};
+  json sj = {{"type", kind},
+             {"per_run_dB", std::vector<double>(eta.data(), eta.data() + eta.size())},
+             {"best", sa.best_larger},
+             {"order", sa.order}};
   json sf = json::array();
   for (const auto& f : sa.factors) sf.push_back({{"factor", f.factor}, {"k", f.k}, {"R", f.R}, {"rank", f.rank}});
   sj["factors"] = sf;
   rj["sn"] = sj;
-  an.sec.paragraph(fmt::format("{}: S/N ratio ({}-the-better), best combination by S/N {}.", s.responses[r], kind,
-                               sa.best_larger));
-  an.svgs.emplace_back(s.responses[r] + "_sn_main_effects.svg", main_effects_svg(sa, s, doe::response_display(s, s.responses[r]) + " S/N", "S/N (dB)"));
+  an.sec.paragraph(
+      fmt::format("{}: S/N ratio ({}-the-better), best combination by S/N {}.", s.responses[r], kind, sa.best_larger));
+  an.svgs.emplace_back(s.responses[r] + "_sn_main_effects.svg",
+                       main_effects_svg(sa, s, doe::response_display(s, s.responses[r]) + " S/N", "S/N (dB)"));
 }
 
 // Range analysis of every response (and of its S/N ratio when asked).
@@ -198,22 +218,30 @@ void range_method(Analysis& an) {
   for (std::size_t r = 0; r < s.responses.size(); ++r) {
     poll(an.run);
     const auto ra = doe::range_analysis(d.x, d.y[r], s.names, s.responses[r], s.pool);
-    json rj = {{"name", s.responses[r]}, {"mean", ra.mean}, {"order", ra.order}, {"best_larger", ra.best_larger},
-               {"best_smaller", ra.best_smaller}, {"anova", anova_json(ra.anova)}, {"anova_statement", ra.anova_statement},
+    json rj = {{"name", s.responses[r]},
+               {"mean", ra.mean},
+               {"order", ra.order},
+               {"best_larger", ra.best_larger},
+               {"best_smaller", ra.best_smaller},
+               {"anova", anova_json(ra.anova)},
+               {"anova_statement", ra.anova_statement},
                {"factors", range_factors_json(ra)}};
     const Table kt = range_table(ra);
     std::string order;
     for (const auto& o : ra.order) order += (order.empty() ? "" : " > ") + o;
-    an.sec.table(kt, fmt::format("{}: level means k_i, range R and rank. Order {}; best (larger) {}, best (smaller) {}.",
-                                 s.responses[r], order, ra.best_larger, ra.best_smaller),
+    an.sec.table(kt,
+                 fmt::format("{}: level means k_i, range R and rank. Order {}; best (larger) {}, best (smaller) {}.",
+                             s.responses[r], order, ra.best_larger, ra.best_smaller),
                  5);
     if (!ra.anova.empty())
       an.sec.table(anova_table(ra.anova), s.responses[r] + ": orthogonal-array ANOVA (" + ra.anova_statement + ")");
-    else an.sec.note(s.responses[r] + ": " + ra.anova_statement);
+    else
+      an.sec.note(s.responses[r] + ": " + ra.anova_statement);
     an.csvs.emplace_back(s.responses[r] + "_range.csv", kt);
     if (!ra.anova.empty()) an.csvs.emplace_back(s.responses[r] + "_anova.csv", anova_table(ra.anova));
-    an.svgs.emplace_back(s.responses[r] + "_main_effects.svg", main_effects_svg(ra, s, doe::response_display(s, s.responses[r]),
-                                       "mean of " + doe::response_display(s, s.responses[r])));
+    an.svgs.emplace_back(s.responses[r] + "_main_effects.svg",
+                         main_effects_svg(ra, s, doe::response_display(s, s.responses[r]),
+                                          "mean of " + doe::response_display(s, s.responses[r])));
     an.text += fmt::format("{}: order {}; best larger {}, smaller {}\n", s.responses[r], order, ra.best_larger,
                            ra.best_smaller);
     if (auto sn = s.sn.find(s.responses[r]); sn != s.sn.end()) sn_analysis(an, r, sn->second, rj);
@@ -226,14 +254,30 @@ void range_method(Analysis& an) {
 json fit_json(const AnalyzeSpec& s, const Data& d, const doe::RegressionResult& f) {
   json cj = json::array();
   for (const auto& c : f.coefficients)
-    cj.push_back({{"term", c.term}, {"estimate", c.estimate}, {"std_error", num(c.std_error)}, {"t", num(c.t)},
-                  {"p", num(c.p)}, {"ci_low", num(c.ci_low)}, {"ci_high", num(c.ci_high)}, {"vif", num(c.vif)}});
-  json fj = {{"std_dev", num(f.fit.std_dev)}, {"mean", f.fit.mean}, {"cv_percent", num(f.fit.cv_percent)},
-             {"r2", num(f.fit.r2)}, {"adj_r2", num(f.fit.adj_r2)}, {"pred_r2", num(f.fit.pred_r2)},
-             {"press", num(f.fit.press)}, {"adeq_precision", num(f.fit.adeq_precision)},
+    cj.push_back({{"term", c.term},
+                  {"estimate", c.estimate},
+                  {"std_error", num(c.std_error)},
+                  {"t", num(c.t)},
+                  {"p", num(c.p)},
+                  {"ci_low", num(c.ci_low)},
+                  {"ci_high", num(c.ci_high)},
+                  {"vif", num(c.vif)}});
+  json fj = {{"std_dev", num(f.fit.std_dev)},
+             {"mean", f.fit.mean},
+             {"cv_percent", num(f.fit.cv_percent)},
+             {"r2", num(f.fit.r2)},
+             {"adj_r2", num(f.fit.adj_r2)},
+             {"pred_r2", num(f.fit.pred_r2)},
+             {"press", num(f.fit.press)},
+             {"adeq_precision", num(f.fit.adeq_precision)},
              {"pred_r2_warning", f.fit.pred_r2_warning}};
-  json rj = {{"name", f.response}, {"coefficients", cj}, {"anova", anova_json(f.anova)}, {"fit", fj},
-             {"equation_coded", f.equation_coded}, {"equation_actual", f.equation_actual}, {"notes", f.notes}};
+  json rj = {{"name", f.response},
+             {"coefficients", cj},
+             {"anova", anova_json(f.anova)},
+             {"fit", fj},
+             {"equation_coded", f.equation_coded},
+             {"equation_actual", f.equation_actual},
+             {"notes", f.notes}};
   json act = json::array();
   for (const auto& t : f.terms) {
     auto it = f.actual.find(t.powers);
@@ -244,12 +288,17 @@ json fit_json(const AnalyzeSpec& s, const Data& d, const doe::RegressionResult& 
     json xs = json::object(), xa = json::object();
     for (std::size_t i = 0; i < s.names.size(); ++i) {
       xs[s.names[i]] = f.canonical.x_coded(static_cast<Eigen::Index>(i));
-      if (!d.centre.empty()) xa[s.names[i]] = d.centre[i] + d.half[i] * f.canonical.x_coded(static_cast<Eigen::Index>(i));
+      if (!d.centre.empty())
+        xa[s.names[i]] = d.centre[i] + d.half[i] * f.canonical.x_coded(static_cast<Eigen::Index>(i));
     }
-    rj["stationary_point"] = {{"coded", xs}, {"actual", xa}, {"predicted", f.canonical.y}, {"kind", f.canonical.kind},
-                              {"inside_region", f.canonical.inside_region},
-                              {"eigenvalues", std::vector<double>(f.canonical.eigenvalues.data(),
-                                                                  f.canonical.eigenvalues.data() + f.canonical.eigenvalues.size())}};
+    rj["stationary_point"] = {
+        {"coded", xs},
+        {"actual", xa},
+        {"predicted", f.canonical.y},
+        {"kind", f.canonical.kind},
+        {"inside_region", f.canonical.inside_region},
+        {"eigenvalues", std::vector<double>(f.canonical.eigenvalues.data(),
+                                            f.canonical.eigenvalues.data() + f.canonical.eigenvalues.size())}};
   }
   return rj;
 }
@@ -259,13 +308,25 @@ std::pair<json, Table> fit_summary_of(const AnalyzeSpec& s, const Data& d, std::
   json sj = json::array();
   Table st_tab({"model", "seq_p", "lof_p", "std_dev", "r2", "adj_r2", "pred_r2", "press", "remark"});
   for (const auto& row : doe::fit_summary(d.x, d.y[r], s.names, run)) {
-    sj.push_back({{"model", doe::to_string(row.order)}, {"seq_ss", num(row.seq_ss)}, {"seq_df", row.seq_df},
-                  {"seq_f", num(row.seq_f)}, {"seq_p", num(row.seq_p)}, {"lof_f", num(row.lof_f)},
-                  {"lof_p", num(row.lof_p)}, {"std_dev", num(row.std_dev)}, {"r2", num(row.r2)},
-                  {"adj_r2", num(row.adj_r2)}, {"pred_r2", num(row.pred_r2)}, {"press", num(row.press)},
-                  {"aliased", row.aliased}, {"suggested", row.suggested}});
+    sj.push_back({{"model", doe::to_string(row.order)},
+                  {"seq_ss", num(row.seq_ss)},
+                  {"seq_df", row.seq_df},
+                  {"seq_f", num(row.seq_f)},
+                  {"seq_p", num(row.seq_p)},
+                  {"lof_f", num(row.lof_f)},
+                  {"lof_p", num(row.lof_p)},
+                  {"std_dev", num(row.std_dev)},
+                  {"r2", num(row.r2)},
+                  {"adj_r2", num(row.adj_r2)},
+                  {"pred_r2", num(row.pred_r2)},
+                  {"press", num(row.press)},
+                  {"aliased", row.aliased},
+                  {"suggested", row.suggested}});
     st_tab.add_row({std::string(doe::to_string(row.order)), row.seq_p, row.lof_p, row.std_dev, row.r2, row.adj_r2,
-                    row.pred_r2, row.press, std::string(row.aliased ? "aliased" : row.suggested ? "suggested" : "")});
+                    row.pred_r2, row.press,
+                    std::string(row.aliased     ? "aliased"
+                                : row.suggested ? "suggested"
+                                                : "")});
   }
   return {sj, st_tab};
 }
@@ -280,10 +341,13 @@ void fit_section(Analysis& an, const doe::RegressionResult& f, const Table& st_t
   sec.table(coef_table(f), f.response + ": coefficients in coded units (95 % CI)");
   sec.table(anova_table(f.anova), fmt::format("{}: ANOVA, {} (Type {}) sums of squares", f.response,
                                               doe::to_string(s.ss), s.ss == doe::SsType::kPartial ? "III" : "I"));
-  sec.headline({{"Std. dev.", fmt::format("{:.4g}", f.fit.std_dev)}, {"Mean", fmt::format("{:.4g}", f.fit.mean)},
-                {"C.V. %", fmt::format("{:.3g}", f.fit.cv_percent)}, {"R²", fmt::format("{:.4f}", f.fit.r2)},
+  sec.headline({{"Std. dev.", fmt::format("{:.4g}", f.fit.std_dev)},
+                {"Mean", fmt::format("{:.4g}", f.fit.mean)},
+                {"C.V. %", fmt::format("{:.3g}", f.fit.cv_percent)},
+                {"R²", fmt::format("{:.4f}", f.fit.r2)},
                 {"Adjusted R²", fmt::format("{:.4f}", f.fit.adj_r2)},
-                {"Predicted R²", fmt::format("{:.4f}", f.fit.pred_r2)}, {"PRESS", fmt::format("{:.4g}", f.fit.press)},
+                {"Predicted R²", fmt::format("{:.4f}", f.fit.pred_r2)},
+                {"PRESS", fmt::format("{:.4g}", f.fit.press)},
                 {"Adeq. precision", fmt::format("{:.3f}", f.fit.adeq_precision)}});
   for (const auto& n : f.notes) sec.note(f.response + ": " + n);
   sec.table(st_tab, f.response + ": fit summary (sequential p, lack-of-fit p, R² statistics)");
@@ -291,12 +355,13 @@ void fit_section(Analysis& an, const doe::RegressionResult& f, const Table& st_t
     std::string xs;
     for (std::size_t i = 0; i < s.names.size(); ++i)
       xs += fmt::format("{}{} = {:.4f}", i ? ", " : "", s.names[i], f.canonical.x_coded(static_cast<Eigen::Index>(i)));
-    sec.paragraph(fmt::format("{}: stationary point ({}) at coded {}; predicted {:.4g}; eigenvalues {}{}.", f.response,
-                              f.canonical.kind, xs, f.canonical.y,
-                              fmt::join(std::vector<double>(f.canonical.eigenvalues.data(),
-                                                            f.canonical.eigenvalues.data() + f.canonical.eigenvalues.size()),
-                                        ", "),
-                              f.canonical.inside_region ? "" : " (outside the experimental region)"));
+    sec.paragraph(
+        fmt::format("{}: stationary point ({}) at coded {}; predicted {:.4g}; eigenvalues {}{}.", f.response,
+                    f.canonical.kind, xs, f.canonical.y,
+                    fmt::join(std::vector<double>(f.canonical.eigenvalues.data(),
+                                                  f.canonical.eigenvalues.data() + f.canonical.eigenvalues.size()),
+                              ", "),
+                    f.canonical.inside_region ? "" : " (outside the experimental region)"));
   }
 }
 
@@ -313,8 +378,9 @@ std::vector<doe::RegressionResult> fit_all(const AnalyzeSpec& s, const Data& d, 
     try {
       fits.push_back(doe::analyze_regression(d.x, d.y[r], rs, s.responses[r], run));
     } catch (const doe::ModelError& e) {
-      throw InputError(tdk::Problem{s.data_name, 0, 0, "responses." + s.responses[r], e.what(),
-                               "add runs, choose a smaller model (--model linear|2fi) or check the factor columns"});
+      throw InputError(
+          tdk::Problem{s.data_name, 0, 0, "responses." + s.responses[r], e.what(),
+                       "add runs, choose a smaller model (--model linear|2fi) or check the factor columns"});
     }
   }
   return fits;
@@ -334,7 +400,8 @@ std::vector<double> optimisation(Analysis& an, const std::vector<doe::Regression
   Table gt({"response", "goal", "lower", "upper", "target", "weight", "importance"});
   for (const auto& g : goals)
     gt.add_row({g.response, std::string(doe::to_string(g.goal)), g.lower, g.upper,
-                g.goal == doe::Goal::kTarget ? g.target : std::nan(""), g.weight, static_cast<long long>(g.importance)});
+                g.goal == doe::Goal::kTarget ? g.target : std::nan(""), g.weight,
+                static_cast<long long>(g.importance)});
   an.sec.table(gt, "desirability goals and bounds (bounds not given are the observed minimum and maximum)");
   an.sec.table(optimum_table(s, an.j["optimum"]), "optimum (deterministic multistart + bounded subplex polish)");
   an.csvs.emplace_back("optimum.csv", optimum_table(s, an.j["optimum"]));
@@ -373,8 +440,9 @@ void regression_method(Analysis& an) {
     an.csvs.emplace_back(f.response + "_coefficients.csv", coef_table(f));
     an.csvs.emplace_back(f.response + "_anova.csv", anova_table(f.anova));
     an.csvs.emplace_back(f.response + "_fit_summary.csv", st_tab);
-    an.text += fmt::format("{}: R² {:.4f}, adj {:.4f}, pred {:.4f}, model p {:.3g}{}\n", f.response, f.fit.r2,
-                           f.fit.adj_r2, f.fit.pred_r2, f.anova.front().p, f.fit.pred_r2_warning ? " (pred R² warning)" : "");
+    an.text +=
+        fmt::format("{}: R² {:.4f}, adj {:.4f}, pred {:.4f}, model p {:.3g}{}\n", f.response, f.fit.r2, f.fit.adj_r2,
+                    f.fit.pred_r2, f.anova.front().p, f.fit.pred_r2_warning ? " (pred R² warning)" : "");
   }
   std::vector<double> slice(s.factors.size(), 0.0);
   poll(an.run);
@@ -391,10 +459,13 @@ report::StudyResult analyze(const AnalyzeSpec& s, const Data& d, const std::stri
                             io::Sink& files) {
   poll(run);
   const std::string title = s.title.empty() ? fmt::format("doe analyze ({})", s.method) : s.title;
-  Analysis an{s, d, run, {{"method", s.method}, {"data", s.data_name}, {"runs", d.x.rows()}, {"factors", factors_json(s)}}};
+  Analysis an{
+      s, d, run, {{"method", s.method}, {"data", s.data_name}, {"runs", d.x.rows()}, {"factors", factors_json(s)}}};
   an.sec = report::Section(id, title);
-  if (s.method == "range") range_method(an);
-  else regression_method(an);
+  if (s.method == "range")
+    range_method(an);
+  else
+    regression_method(an);
   an.j["responses"] = an.responses;
 
   // The audit of the paper's printed figures.

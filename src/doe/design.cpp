@@ -81,9 +81,10 @@ Design fractional_factorial(int base, const std::vector<std::string>& generators
       lets += s[pos];
     }
     if (used.size() < 2)
-      throw std::invalid_argument(fmt::format("generator '{}' must be a product of at least two base factors "
-                                              "(otherwise two factors are fully aliased)",
-                                              generators[g]));
+      throw std::invalid_argument(
+          fmt::format("generator '{}' must be a product of at least two base factors "
+                      "(otherwise two factors are fully aliased)",
+                      generators[g]));
     d.coded.col(col) = v;
     words.push_back(fmt::format("I = {}{}{}", sign < 0 ? "-" : "", lets, letter(col)));
   }
@@ -99,7 +100,8 @@ Design fractional_factorial(int base, const std::vector<std::string>& generators
 int box_behnken_default_centre(int k) { return k <= 4 ? 3 : 6; }
 
 Design box_behnken(int k, int centre) {
-  if (k < 3 || k > 7) throw std::invalid_argument(fmt::format("Box–Behnken designs are tabulated for 3 to 7 factors, got {}", k));
+  if (k < 3 || k > 7)
+    throw std::invalid_argument(fmt::format("Box–Behnken designs are tabulated for 3 to 7 factors, got {}", k));
   if (centre < 0) throw std::invalid_argument("the number of centre points must be >= 0");
   // The blocks of factors that share a factorial (Box & Behnken 1960): every pair for k <= 5;
   // for 6 and 7 factors the published balanced incomplete blocks of three.
@@ -130,15 +132,19 @@ Design box_behnken(int k, int centre) {
 }
 
 Design central_composite(int k, CcdType type, double alpha, int centre) {
-  if (k < 2 || k > 10) throw std::invalid_argument(fmt::format("a central composite design needs 2 to 10 factors, got {}", k));
+  if (k < 2 || k > 10)
+    throw std::invalid_argument(fmt::format("a central composite design needs 2 to 10 factors, got {}", k));
   if (centre < 0) throw std::invalid_argument("the number of centre points must be >= 0");
-  if (!std::isfinite(alpha)) throw std::invalid_argument(fmt::format("the axial distance alpha must be finite, got {}", alpha));
+  if (!std::isfinite(alpha))
+    throw std::invalid_argument(fmt::format("the axial distance alpha must be finite, got {}", alpha));
   const Design f = full_factorial(k);
   const int nf = f.rows();
   // Rotatable: alpha = (number of factorial points)^(1/4) (Box & Hunter 1957).
   const double rot = std::pow(static_cast<double>(nf), 0.25);
-  if (type == CcdType::kFaceCentred) alpha = 1.0;
-  else if (alpha <= 0) alpha = rot;
+  if (type == CcdType::kFaceCentred)
+    alpha = 1.0;
+  else if (alpha <= 0)
+    alpha = rot;
   const int n = nf + 2 * k + centre;
   Design d;
   d.kind = DesignKind::kCentralComposite;
@@ -150,7 +156,9 @@ Design central_composite(int k, CcdType type, double alpha, int centre) {
     d.coded(nf + 2 * i, i) = -alpha;
     d.coded(nf + 2 * i + 1, i) = alpha;
   }
-  const char* tname = type == CcdType::kCircumscribed ? "circumscribed" : type == CcdType::kInscribed ? "inscribed" : "face-centred";
+  const char* tname = type == CcdType::kCircumscribed ? "circumscribed"
+                      : type == CcdType::kInscribed   ? "inscribed"
+                                                      : "face-centred";
   if (type == CcdType::kInscribed) d.coded /= alpha;  // axial points at ±1, factorial at ±1/alpha
   d.levels = distinct_levels(d.coded);
   d.name = fmt::format("central composite ({}), {} factors, alpha = {:.4f}", tname, k, alpha);

@@ -48,7 +48,8 @@ struct Problem {
 };
 
 // Overall desirability D = (Π d_i^r_i)^(1/Σr_i), Derringer & Suich (1980) with importance weights.
-double overall(const Problem& pb, const double* x, std::vector<double>* ys = nullptr, std::vector<double>* ds = nullptr) {
+double overall(const Problem& pb, const double* x, std::vector<double>* ys = nullptr,
+               std::vector<double>* ds = nullptr) {
   double logsum = 0, rsum = 0;
   bool zero = false;
   for (std::size_t i = 0; i < pb.goals->size(); ++i) {
@@ -58,8 +59,10 @@ double overall(const Problem& pb, const double* x, std::vector<double>* ys = nul
     if (ys) ys->push_back(y);
     if (ds) ds->push_back(d);
     if (g.goal == Goal::kNone) continue;
-    if (d <= 0) zero = true;
-    else logsum += g.importance * std::log(d);
+    if (d <= 0)
+      zero = true;
+    else
+      logsum += g.importance * std::log(d);
     rsum += g.importance;
   }
   if (zero) return 0.0;
@@ -125,8 +128,10 @@ void polish_start(Problem& pb, const OptimizeOptions& opt, std::vector<double>& 
   for (std::size_t i = 0; i < ds.size(); ++i) {
     const Goal g = (*pb.goals)[i].goal;
     if (g != Goal::kMaximize && g != Goal::kMinimize) continue;
-    if (ds[i] >= 1.0) sat.push_back({&pb, i});
-    else open = true;
+    if (ds[i] >= 1.0)
+      sat.push_back({&pb, i});
+    else
+      open = true;
   }
   if (sat.empty() || !open || !(d0 > 0.0)) return;
   const auto k = static_cast<unsigned>(x.size());

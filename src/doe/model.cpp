@@ -122,8 +122,10 @@ std::string equation_text(const std::string& response, const Polynomial& p, cons
     auto it = p.find(t.powers);
     const double c = it == p.end() ? 0.0 : it->second;
     const std::string mag = fmt::format("{:.{}g}", std::fabs(c), digits);
-    if (first) s += fmt::format(" {}{}", c < 0 ? "−" : "", mag);
-    else s += fmt::format(" {} {}", c < 0 ? "−" : "+", mag);
+    if (first)
+      s += fmt::format(" {}{}", c < 0 ? "−" : "", mag);
+    else
+      s += fmt::format(" {} {}", c < 0 ? "−" : "+", mag);
     if (!t.is_intercept()) s += "·" + t.name(factors);
     first = false;
   }

@@ -38,7 +38,8 @@ Design linear_array(const std::string& name, int s, int m, const std::vector<std
     }
     for (std::size_t j = 0; j < coef.size(); ++j) {
       int v = 0;
-      for (int i = 0; i < m; ++i) v = gf_add(s, v, gf_mul(s, coef[j][static_cast<std::size_t>(i)], u[static_cast<std::size_t>(i)]));
+      for (int i = 0; i < m; ++i)
+        v = gf_add(s, v, gf_mul(s, coef[j][static_cast<std::size_t>(i)], u[static_cast<std::size_t>(i)]));
       d.coded(r, static_cast<Eigen::Index>(j)) = v + 1;
     }
   }
@@ -89,8 +90,19 @@ Design orthogonal_array(const std::string& name) {
   if (name == "L9") return linear_array("L9(3^4)", 3, 2, {{1, 0}, {0, 1}, {1, 1}, {2, 1}});
   if (name == "L27")
     return linear_array("L27(3^13)", 3, 3,
-                        {{1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {0, 0, 1}, {1, 0, 1}, {2, 0, 1},
-                         {0, 1, 1}, {1, 1, 1}, {2, 1, 1}, {0, 2, 1}, {1, 2, 1}, {2, 2, 1}});
+                        {{1, 0, 0},
+                         {0, 1, 0},
+                         {1, 1, 0},
+                         {2, 1, 0},
+                         {0, 0, 1},
+                         {1, 0, 1},
+                         {2, 0, 1},
+                         {0, 1, 1},
+                         {1, 1, 1},
+                         {2, 1, 1},
+                         {0, 2, 1},
+                         {1, 2, 1},
+                         {2, 2, 1}});
   if (name == "L16_4") return linear_array("L16(4^5)", 4, 2, {{1, 0}, {0, 1}, {1, 1}, {2, 1}, {3, 1}});
   if (name == "L25") return linear_array("L25(5^6)", 5, 2, {{1, 0}, {0, 1}, {1, 1}, {2, 1}, {3, 1}, {4, 1}});
   if (name == "L12")
@@ -100,14 +112,15 @@ Design orthogonal_array(const std::string& name) {
                         "21221122121", "21212221112", "21122212211", "22211112212", "22121211122", "22112121221"},
                        std::vector<int>(11, 2), "Plackett–Burman 12-run array, Taguchi's standard L12 layout");
   if (name == "L18")
-    return table_array("L18(2^1 3^7)",
-                       {"11111111", "11222222", "11333333", "12112233", "12223311", "12331122",
-                        "13121323", "13232131", "13313212", "21133221", "21211332", "21322113",
-                        "22123132", "22231213", "22312321", "23132312", "23213123", "23321231"},
-                       {2, 3, 3, 3, 3, 3, 3, 3}, "Taguchi's standard L18 table");
-  throw std::invalid_argument(fmt::format("unknown orthogonal array '{}' (one of L4, L8, L9, L12, L16, L16_4, "
-                                          "L18, L25, L27)",
-                                          name));
+    return table_array(
+        "L18(2^1 3^7)",
+        {"11111111", "11222222", "11333333", "12112233", "12223311", "12331122", "13121323", "13232131", "13313212",
+         "21133221", "21211332", "21322113", "22123132", "22231213", "22312321", "23132312", "23213123", "23321231"},
+        {2, 3, 3, 3, 3, 3, 3, 3}, "Taguchi's standard L18 table");
+  throw std::invalid_argument(
+      fmt::format("unknown orthogonal array '{}' (one of L4, L8, L9, L12, L16, L16_4, "
+                  "L18, L25, L27)",
+                  name));
 }
 
 }  // namespace tdk::doe

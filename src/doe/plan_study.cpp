@@ -35,7 +35,8 @@ PlanSpec parse_plan(io::Section root) {
   p.levels.resize(k);
   for (std::size_t i = 0; i < k; ++i)
     if (lv.has(p.factors[i])) p.levels[i] = lv.numbers(p.factors[i]);
-  if (p.units.size() != k) root.problem("units", fmt::format("needs one unit per factor ({}), has {}", k, p.units.size()));
+  if (p.units.size() != k)
+    root.problem("units", fmt::format("needs one unit per factor ({}), has {}", k, p.units.size()));
   if (k == 0) root.problem("factors", "needs at least one factor");
   require_unique(root, "factors", p.factors);
   require_unique(root, "responses", p.responses);
@@ -56,17 +57,17 @@ PlanResult make_plan(const PlanSpec& p, const std::string& file, std::uint64_t s
     throw InputError(tdk::Problem{file, 0, 0, "design", e.what(), ""});
   }
   if (static_cast<int>(k) > d.cols())
-    throw InputError(tdk::Problem{file, 0, 0, "factors", fmt::format("{} has {} columns; {} factors given", d.name, d.cols(), k), ""});
+    throw InputError(tdk::Problem{file, 0, 0, "factors",
+                                  fmt::format("{} has {} columns; {} factors given", d.name, d.cols(), k), ""});
   if ((kind == "factorial" || kind == "fractional") && d.cols() != static_cast<int>(k))
     throw InputError(tdk::Problem{file, 0, 0, "generators", "the generators do not match the factor count", ""});
   std::vector<FactorSpec> fs;
   for (std::size_t i = 0; i < k; ++i) {
     const auto& lv = p.levels[i];
     if (!lv.empty() && d.kind == DesignKind::kOrthogonalArray && static_cast<int>(lv.size()) != d.levels[i])
-      throw InputError(tdk::Problem{file, 0, 0, "levels." + p.factors[i],
-                               fmt::format("{} column {} has {} levels; {} values given", d.name, i + 1, d.levels[i],
-                                           lv.size()),
-                               ""});
+      throw InputError(tdk::Problem{
+          file, 0, 0, "levels." + p.factors[i],
+          fmt::format("{} column {} has {} levels; {} values given", d.name, i + 1, d.levels[i], lv.size()), ""});
     fs.push_back(FactorSpec{p.factors[i], p.units[i], p.low[i], p.high[i], lv});
   }
   r.sheet = run_sheet(d, fs, p.responses, seed, p.randomize);
@@ -76,9 +77,17 @@ PlanResult make_plan(const PlanSpec& p, const std::string& file, std::uint64_t s
 report::StudyResult present_plan(const PlanSpec& p, const PlanResult& pr, std::uint64_t seed, io::Sink& files) {
   const Design& d = pr.design;
   report::StudyResult r;
-  r.json = {{"design", p.choice.kind}, {"name", d.name},         {"runs", d.rows()}, {"columns", d.cols()},
-            {"levels", d.levels},      {"notes", d.notes},       {"alpha", d.alpha}, {"centre_points", d.centre_points},
-            {"seed", seed},            {"randomized", p.randomize}, {"run_sheet", pr.sheet.to_json()}};
+  r.json = {{"design", p.choice.kind},
+            {"name", d.name},
+            {"runs", d.rows()},
+            {"columns", d.cols()},
+            {"levels", d.levels},
+            {"notes", d.notes},
+            {"alpha", d.alpha},
+            {"centre_points", d.centre_points},
+            {"seed", seed},
+            {"randomized", p.randomize},
+            {"run_sheet", pr.sheet.to_json()}};
   r.text = fmt::format("{}: {} runs{}\n", d.name, d.rows(),
                        p.randomize ? fmt::format(", run order randomised (seed {})", seed) : "");
   r.section = report::Section("doe-plan", "doe plan: " + d.name);

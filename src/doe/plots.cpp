@@ -168,7 +168,8 @@ void large_data_diagnostics(const RegressionResult& f, const Eigen::VectorXd& y,
     fig.xlabel = "actual " + resp;
     fig.ylabel = "predicted " + resp;
     std::vector<double> ya, yp;
-    for (Eigen::Index i = 0; i < y.size(); i += marker_stride(y.size())) ya.push_back(y(i)), yp.push_back(f.lf.fitted(i));
+    for (Eigen::Index i = 0; i < y.size(); i += marker_stride(y.size()))
+      ya.push_back(y(i)), yp.push_back(f.lf.fitted(i));
     const double lo = std::min(*std::min_element(ya.begin(), ya.end()), *std::min_element(yp.begin(), yp.end()));
     const double hi = std::max(*std::max_element(ya.begin(), ya.end()), *std::max_element(yp.begin(), yp.end()));
     plot::Style l;

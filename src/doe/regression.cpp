@@ -5,9 +5,9 @@
 #include <limits>
 #include <map>
 
+#include <fmt/format.h>
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/students_t.hpp>
-#include <fmt/format.h>
 
 #include "tdk/core/error.hpp"
 #include "tdk/core/units.hpp"
@@ -84,9 +84,10 @@ namespace {
   const std::string which = static_cast<std::size_t>(dep) < names.size()
                                 ? fmt::format("term '{}'", names[static_cast<std::size_t>(dep)])
                                 : fmt::format("column {}", dep + 1);
-  throw ModelError(fmt::format("singular design matrix: {} is a linear combination of the other terms "
-                               "(rank {} of {}); the design cannot estimate this model",
-                               which, rank, p));
+  throw ModelError(
+      fmt::format("singular design matrix: {} is a linear combination of the other terms "
+                  "(rank {} of {}); the design cannot estimate this model",
+                  which, rank, p));
 }
 
 // The statistics that follow from beta, fitted values and leverages, the same on both paths.
@@ -119,8 +120,7 @@ LinearFit ols_dense(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const Ei
 
   // (X'X)^-1 = S P R^-1 R^-T P' S, from the triangular factor.
   const Eigen::MatrixXd r = qr.matrixR().topLeftCorner(p, p).template triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd rinv =
-      r.template triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
+  const Eigen::MatrixXd rinv = r.template triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
   const Eigen::MatrixXd ainv_perm = rinv * rinv.transpose();
   const auto& perm = qr.colsPermutation();
   const Eigen::MatrixXd ainv = perm * ainv_perm * perm.transpose();
@@ -200,8 +200,7 @@ LinearFit ols_blocked(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const 
 LinearFit ols(const Eigen::MatrixXd& x, const Eigen::VectorXd& y, const std::vector<std::string>& names,
               const RunOptions& run, Eigen::Index dense_rows) {
   const Eigen::Index n = x.rows(), p = x.cols();
-  if (n < p)
-    throw ModelError(fmt::format("too few runs for the model: {} runs, {} terms to estimate", n, p));
+  if (n < p) throw ModelError(fmt::format("too few runs for the model: {} runs, {} terms to estimate", n, p));
   if (run.cancelled()) throw Cancelled();
   // Equilibrate the columns (unit 2-norm) so the pivoted QR's rank decision is scale-free.
   Eigen::VectorXd scale(p);
@@ -222,9 +221,10 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
   res.term_names = names_of(res.terms, spec.factors);
   const int p = static_cast<int>(res.terms.size());
   if (res.n <= p)
-    throw ModelError(fmt::format("too few runs for the {} model of {}: {} runs for {} coefficients; it needs at "
-                                 "least {} runs (one residual degree of freedom)",
-                                 to_string(spec.order), response, res.n, p, p + 1));
+    throw ModelError(
+        fmt::format("too few runs for the {} model of {}: {} runs for {} coefficients; it needs at "
+                    "least {} runs (one residual degree of freedom)",
+                    to_string(spec.order), response, res.n, p, p + 1));
   const Eigen::MatrixXd m = building(fmt::format("the model matrix of {} ({} runs × {} terms)", response, res.n, p),
                                      [&] { return model_matrix(x, res.terms); });
   res.lf = ols(m, y, res.term_names, run);
@@ -278,7 +278,8 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
   };
   res.anova.push_back(row("Model", f.sst - f.sse, p - 1, true));
   for (int j = 1; j < p; ++j)
-    res.anova.push_back(row(res.term_names[static_cast<std::size_t>(j)], term_ss[static_cast<std::size_t>(j)], 1, true));
+    res.anova.push_back(
+        row(res.term_names[static_cast<std::size_t>(j)], term_ss[static_cast<std::size_t>(j)], 1, true));
   res.anova.push_back(row("Residual", f.sse, f.df_res, false));
   const PureError pe = pure_error(x, y);
   res.df_pure_error = pe.df;
@@ -313,9 +314,10 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
   s.adeq_precision = (f.fitted.maxCoeff() - f.fitted.minCoeff()) / std::sqrt(p * f.mse / res.n);
   s.pred_r2_warning = s.adj_r2 - s.pred_r2 > 0.2;
   if (s.pred_r2_warning)
-    res.notes.push_back(fmt::format("predicted R² {:.4f} is not in reasonable agreement with adjusted R² {:.4f} "
-                                    "(difference > 0.2): possible block effect, outliers or a model problem",
-                                    s.pred_r2, s.adj_r2));
+    res.notes.push_back(
+        fmt::format("predicted R² {:.4f} is not in reasonable agreement with adjusted R² {:.4f} "
+                    "(difference > 0.2): possible block effect, outliers or a model problem",
+                    s.pred_r2, s.adj_r2));
 
   // The equation in coded and actual units.
   std::vector<std::string> cn = spec.factors;
@@ -336,9 +338,12 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
       std::vector<int> idx;
       for (int i = 0; i < k; ++i)
         for (int q = 0; q < pw[static_cast<std::size_t>(i)]; ++q) idx.push_back(i);
-      if (idx.size() == 1) b(idx[0]) = f.beta(j);
-      else if (idx[0] == idx[1]) bm(idx[0], idx[0]) = f.beta(j);
-      else bm(idx[0], idx[1]) = bm(idx[1], idx[0]) = f.beta(j) / 2.0;
+      if (idx.size() == 1)
+        b(idx[0]) = f.beta(j);
+      else if (idx[0] == idx[1])
+        bm(idx[0], idx[0]) = f.beta(j);
+      else
+        bm(idx[0], idx[1]) = bm(idx[1], idx[0]) = f.beta(j) / 2.0;
     }
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(bm);
     Canonical& c = res.canonical;
@@ -358,7 +363,8 @@ RegressionResult analyze_regression(const Eigen::MatrixXd& x, const Eigen::Vecto
 
 double predict(const RegressionResult& r, const double* x_coded) {
   double y = 0;
-  for (std::size_t j = 0; j < r.terms.size(); ++j) y += r.lf.beta(static_cast<Eigen::Index>(j)) * r.terms[j].eval(x_coded);
+  for (std::size_t j = 0; j < r.terms.size(); ++j)
+    y += r.lf.beta(static_cast<Eigen::Index>(j)) * r.terms[j].eval(x_coded);
   return y;
 }
 

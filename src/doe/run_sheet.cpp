@@ -54,10 +54,13 @@ Table run_sheet(const Design& d, const std::vector<FactorSpec>& factors, const s
     std::vector<Cell> row = {static_cast<long long>(i + 1), static_cast<long long>(r + 1)};
     for (std::size_t c = 0; c < factors.size(); ++c) {
       const double x = d.coded(r, static_cast<Eigen::Index>(c));
-      if (d.kind == DesignKind::kOrthogonalArray) row.emplace_back(static_cast<long long>(std::lround(x)));
-      else row.emplace_back(x);
+      if (d.kind == DesignKind::kOrthogonalArray)
+        row.emplace_back(static_cast<long long>(std::lround(x)));
+      else
+        row.emplace_back(x);
     }
-    for (std::size_t c = 0; c < factors.size(); ++c) row.emplace_back(actual_value(d, factors[c], r, static_cast<int>(c)));
+    for (std::size_t c = 0; c < factors.size(); ++c)
+      row.emplace_back(actual_value(d, factors[c], r, static_cast<int>(c)));
     for (std::size_t q = 0; q < responses.size(); ++q) row.emplace_back(std::numeric_limits<double>::quiet_NaN());
     t.add_row(std::move(row));
   }

@@ -12,7 +12,8 @@ namespace tdk::doe {
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-std::vector<std::string> name_list(io::Section& s, const std::string& key, std::optional<std::vector<std::string>> def) {
+std::vector<std::string> name_list(io::Section& s, const std::string& key,
+                                   std::optional<std::vector<std::string>> def) {
   std::vector<std::string> out;
   for (const auto& e : s.strings(key, std::move(def))) {
     if (e.empty()) {  // an empty entry (a dimensionless factor's unit) stays
@@ -68,8 +69,8 @@ std::string factor_display(const AnalyzeSpec& s, std::size_t i) {
 std::string response_display(const AnalyzeSpec& s, const std::string& name) {
   if (auto it = s.display.find(name); it != s.display.end()) return it->second;
   static const std::vector<std::pair<std::string, std::string>> units = {
-      {"_percent", "%"}, {"_mm_per_s", "mm/s"}, {"_mm", "mm"}, {"_deg", "deg"}, {"_N", "N"}, {"_s", "s"},
-      {"_g", "g"},       {"_kg", "kg"},         {"_MPa", "MPa"}, {"_kPa", "kPa"}};
+      {"_percent", "%"}, {"_mm_per_s", "mm/s"}, {"_mm", "mm"}, {"_deg", "deg"}, {"_N", "N"},
+      {"_s", "s"},       {"_g", "g"},           {"_kg", "kg"}, {"_MPa", "MPa"}, {"_kPa", "kPa"}};
   for (const auto& [suf, u] : units)
     if (name.size() > suf.size() && name.compare(name.size() - suf.size(), suf.size(), suf) == 0)
       return fmt::format("{} ({})", name.substr(0, name.size() - suf.size()), u);
@@ -120,8 +121,11 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
   }
   s.design = root.string("design", "");
   const std::string model = root.choice("model", {"linear", "2fi", "quadratic"}, "quadratic");
-  s.order = model == "linear" ? doe::ModelOrder::kLinear : model == "2fi" ? doe::ModelOrder::kTwoFi : doe::ModelOrder::kQuadratic;
-  s.ss = root.choice("ss", {"partial", "sequential"}, "partial") == "partial" ? doe::SsType::kPartial : doe::SsType::kSequential;
+  s.order = model == "linear" ? doe::ModelOrder::kLinear
+            : model == "2fi"  ? doe::ModelOrder::kTwoFi
+                              : doe::ModelOrder::kQuadratic;
+  s.ss = root.choice("ss", {"partial", "sequential"}, "partial") == "partial" ? doe::SsType::kPartial
+                                                                              : doe::SsType::kSequential;
   s.alpha = root.number("alpha", s.alpha, io::Bounds::open(0.0, 1.0));
   s.pool = name_list(root, "pool", std::vector<std::string>{});
   for (const auto& p : s.pool)
@@ -167,7 +171,8 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
       std::string word = goal_words.count(r) ? goal_words[r] : gs.string("goal", "maximize");
       bool ok = true;
       g.goal.goal = parse_goal_word(word, ok);
-      if (!ok) gs.problem("goal", fmt::format("unknown goal '{}'", word), "maximize, minimize, target, in_range or none");
+      if (!ok)
+        gs.problem("goal", fmt::format("unknown goal '{}'", word), "maximize, minimize, target, in_range or none");
       g.has_lower = gs.has("lower");
       g.has_upper = gs.has("upper");
       g.goal.lower = gs.number("lower", 0.0);
@@ -181,7 +186,8 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
     }
     for (const auto& [r, w] : goal_words)
       if (std::find(s.responses.begin(), s.responses.end(), r) == s.responses.end())
-        throw InputError(Problem{"command line --goal", 0, 0, "goal", fmt::format("'{}' is not one of the responses", r), ""});
+        throw InputError(
+            Problem{"command line --goal", 0, 0, "goal", fmt::format("'{}' is not one of the responses", r), ""});
   }
 
   // The paper's printed figures, for the audit.
@@ -270,15 +276,22 @@ Data read_data(const AnalyzeSpec& s) {
   if (!s.design.empty()) {
     std::optional<doe::Design> des;
     try {
-      if (s.design == "box_behnken") des = doe::box_behnken(static_cast<int>(std::max<Eigen::Index>(k, 3)), 1);
-      else if (s.design == "factorial") des = doe::full_factorial(static_cast<int>(k));
-      else if (s.design == "face_centred") des = doe::central_composite(static_cast<int>(k), doe::CcdType::kFaceCentred, 1, 1);
-      else des = doe::orthogonal_array(s.design);
+      if (s.design == "box_behnken")
+        des = doe::box_behnken(static_cast<int>(std::max<Eigen::Index>(k, 3)), 1);
+      else if (s.design == "factorial")
+        des = doe::full_factorial(static_cast<int>(k));
+      else if (s.design == "face_centred")
+        des = doe::central_composite(static_cast<int>(k), doe::CcdType::kFaceCentred, 1, 1);
+      else
+        des = doe::orthogonal_array(s.design);
     } catch (const std::invalid_argument& e) {
-      throw InputError(Problem{s.data_name, 0, 0, "design", e.what(), "an array name (L4 .. L27), box_behnken, factorial or face_centred"});
+      throw InputError(Problem{s.data_name, 0, 0, "design", e.what(),
+                               "an array name (L4 .. L27), box_behnken, factorial or face_centred"});
     }
     if (des->cols() < k)
-      throw InputError(Problem{file, 0, 0, "design", fmt::format("{} has {} columns, but {} factors are given", des->name, des->cols(), k), ""});
+      throw InputError(Problem{file, 0, 0, "design",
+                               fmt::format("{} has {} columns, but {} factors are given", des->name, des->cols(), k),
+                               ""});
     for (Eigen::Index c = 0; c < k; ++c)
       for (Eigen::Index r = 0; r < des->coded.rows(); ++r)
         allowed[static_cast<std::size_t>(c)].insert(std::llround(des->coded(r, c) * 1e6));
@@ -286,8 +299,10 @@ Data read_data(const AnalyzeSpec& s) {
       for (Eigen::Index c = 0; c < k; ++c)
         if (!allowed[static_cast<std::size_t>(c)].count(std::llround(d.x(r, c) * 1e6))) {
           std::string lv;
-          for (long long a : allowed[static_cast<std::size_t>(c)]) lv += fmt::format("{}{:g}", lv.empty() ? "" : ", ", a / 1e6);
-          throw InputError(Problem{file, csv.line_of_row[static_cast<std::size_t>(r)], static_cast<int>(csv.column(s.factors[static_cast<std::size_t>(c)])) + 1,
+          for (long long a : allowed[static_cast<std::size_t>(c)])
+            lv += fmt::format("{}{:g}", lv.empty() ? "" : ", ", a / 1e6);
+          throw InputError(Problem{file, csv.line_of_row[static_cast<std::size_t>(r)],
+                                   static_cast<int>(csv.column(s.factors[static_cast<std::size_t>(c)])) + 1,
                                    fmt::format("row {}, column {}", r + 1, s.factors[static_cast<std::size_t>(c)]),
                                    fmt::format("value {:g}{} is not a level of {} (levels: {})", d.x(r, c),
                                                s.coded || s.method == "range" ? "" : " (coded)", des->name, lv),
@@ -337,8 +352,7 @@ Audit make_audit(const std::vector<PaperFigure>& figs, const nlohmann::json& res
   a.source = source;
   for (const auto& f : figs) {
     const nlohmann::json* v = lookup(result, f.result);
-    if (!v || !v->is_number())
-      throw RuntimeError(fmt::format("audit: no number at '{}' in the result", f.result));
+    if (!v || !v->is_number()) throw RuntimeError(fmt::format("audit: no number at '{}' in the result", f.result));
     const double c = v->get<double>();
     AuditRow row;
     if (f.below) {
@@ -355,7 +369,8 @@ Audit make_audit(const std::vector<PaperFigure>& figs, const nlohmann::json& res
       row.paper_text = f.text;
     }
     if (row.reason.empty())
-      row.reason = row.verdict == Verdict::kAgrees ? "agrees at the printed precision" : "differs beyond the printed precision";
+      row.reason =
+          row.verdict == Verdict::kAgrees ? "agrees at the printed precision" : "differs beyond the printed precision";
     a.add(row);
   }
   return a;

@@ -167,8 +167,8 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
   const double lead = spec.pickup.lead_fraction * T;
   const double catch_tilt = D.tilt;
   bool have_prev = false;
-  double prev_pick = 0.0, prev_edge = 0.0;   // the last block that left the pick point (gap and timing)
-  double last_grip = 0.0;                    // the picker's last grip
+  double prev_pick = 0.0, prev_edge = 0.0;  // the last block that left the pick point (gap and timing)
+  double last_grip = 0.0;                   // the picker's last grip
   double first_pick = kNaN, last_pick = kNaN;
   long picks = 0;
   for (std::size_t i = 0; i < slots.size(); ++i) {
@@ -225,9 +225,10 @@ Counts run_line(const FeedSpec& spec, const CycleTiming& ct, std::vector<Slot>& 
     // momentum about the front edge: ω = 3v/(4L), kinetic energy 3/16·m·v²) lifts the centre of
     // mass over the edge from the block's lean: ΔU = m·g·L/√2·(1 − sin(3π/4 − α − lean)).
     const bool rod_misses = D.rod_height > rod_catch_height(s.b.edge, catch_tilt);
-    const double barrier = s.b.lean >= units::kPi / 4.0 - D.tilt
-                               ? 0.0
-                               : g * s.b.edge / std::sqrt(2.0) * (1.0 - std::sin(0.75 * units::kPi - D.tilt - s.b.lean));
+    const double barrier =
+        s.b.lean >= units::kPi / 4.0 - D.tilt
+            ? 0.0
+            : g * s.b.edge / std::sqrt(2.0) * (1.0 - std::sin(0.75 * units::kPi - D.tilt - s.b.lean));
     if (rod_misses && 3.0 / 16.0 * v_imp * v_imp >= barrier) s.fail(Fate::kTipBelt);
 
     // Crushing: eq. (7) force of the blocks queued behind it when it is picked, against its yield force.
@@ -345,7 +346,8 @@ SimResult simulate(const FeedSpec& spec, const CycleTiming& timing, const RunOpt
 #pragma omp parallel for schedule(static) num_threads(std::max(1, opt.threads))
   for (int i = 0; i < reps; ++i)
     if (!opt.cancelled())
-      r.replicates[static_cast<std::size_t>(i)] = simulate_load(spec, timing, opt.seed, static_cast<std::uint64_t>(i), false);
+      r.replicates[static_cast<std::size_t>(i)] =
+          simulate_load(spec, timing, opt.seed, static_cast<std::uint64_t>(i), false);
   if (opt.cancelled()) {
     r.summary.status = Status::kCancelled;
     r.summary.message = "cancelled";
@@ -360,8 +362,9 @@ SimResult simulate(const FeedSpec& spec, const CycleTiming& timing, const RunOpt
     r.total += o.total;
     y1.push_back(o.sync_rate);
     y2.push_back(o.success_rate);
-    ep.push_back(o.total.pick_cycles ? static_cast<double>(o.total.empty_picks) / static_cast<double>(o.total.pick_cycles)
-                                     : 0.0);
+    ep.push_back(o.total.pick_cycles
+                     ? static_cast<double>(o.total.empty_picks) / static_cast<double>(o.total.pick_cycles)
+                     : 0.0);
     for (int f = 0; f < kFateCount; ++f)
       fr[static_cast<std::size_t>(f)].push_back(static_cast<double>(o.total.fate[f]) /
                                                 static_cast<double>(std::max(1L, o.total.blocks)));

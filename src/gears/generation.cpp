@@ -14,8 +14,8 @@ namespace tdk::gears {
 
 namespace {
 
-using tdk::units::kPi;
 using tdk::units::kNaN;
+using tdk::units::kPi;
 
 P2 operator+(P2 a, P2 b) { return {a.x + b.x, a.y + b.y}; }
 P2 operator-(P2 a, P2 b) { return {a.x - b.x, a.y - b.y}; }
@@ -352,7 +352,7 @@ bool refine_folds(std::vector<ToolPoint>& tool, PlaceX&& place_x, Frame&& frame)
       }
     }
     std::vector<ToolPoint> out;
-    const bool down = ha > hb;  // the lower half runs down the flank, the upper half up it
+    const bool down = ha > hb;                            // the lower half runs down the flank, the upper half up it
     if (!down) std::reverse(dense.begin(), dense.end());  // the fillet start then comes first
     for (std::size_t k = 0; k < tool.size(); ++k) {
       const bool drop = tool[k].side == side && !std::isnan(tool[k].tag) && tool[k].tag < top;
@@ -435,10 +435,13 @@ GearTeeth generate_teeth(const Centrode& c, int z, const GenerationSpec& g) {
       throw RuntimeError(fmt::format("the rack cutter's tip radius {:.3f}·m does not fit its tooth (module {:.4f} mm)",
                                      g.tooth.tip_radius, m * 1e3));
     bool folded = false;
-    if (rack) folded = refine_folds(tool, [&](const ToolPoint& t) { return place(t, sj).x; }, [&](const ToolPoint& t) {
-      const auto f = c.at(place(t, sj).s);
-      return std::pair{f.t, f.n};
-    });
+    if (rack)
+      folded = refine_folds(
+          tool, [&](const ToolPoint& t) { return place(t, sj).x; },
+          [&](const ToolPoint& t) {
+            const auto f = c.at(place(t, sj).s);
+            return std::pair{f.t, f.n};
+          });
     std::vector<Placed> pl(tool.size());
     for (std::size_t k = 0; k < tool.size(); ++k) pl[k] = place(tool[k], sj);
     if (pl.front().s > pl.back().s) {  // traverse the space in increasing s

@@ -15,8 +15,8 @@ namespace tdk::gears {
 
 namespace {
 
-using tdk::units::kPi;
 using tdk::units::kInf;
+using tdk::units::kPi;
 
 double dist_segment(P2 p, P2 a, P2 b) {
   const double dx = b.x - a.x, dy = b.y - a.y;
@@ -79,7 +79,8 @@ void gear_checks(const std::string& name, const Centrode& c, const GearTeeth& g,
   // Undercut: the area the fillet cut into the flank envelope (the swallowtails of the generation).
   // Anything above 1e-9 m² per module² is a real loop; below it is rounding of the intersection.
   {
-    ToothCheck k = tooth_check("undercut", name, "undercut (from the generation): largest area cut into a flank", "mm²");
+    ToothCheck k =
+        tooth_check("undercut", name, "undercut (from the generation): largest area cut into a flank", "mm²");
     double worst = 0.0;
     for (int j = 0; j < z; ++j) {
       const double a = g.spaces[static_cast<std::size_t>(j)].undercut_area;
@@ -131,9 +132,9 @@ void gear_checks(const std::string& name, const Centrode& c, const GearTeeth& g,
     const bool rack = spec.cutter.kind == CutterKind::kRack;
     const double r0 = g.cutter_pitch_radius;
     ToothCheck k = tooth_check("concave", name,
-                 rack ? "teeth on concave centrode parts (a rack cannot generate them)"
-                      : "teeth on concave parts sharper than the shaper's pitch radius",
-                 "teeth");
+                               rack ? "teeth on concave centrode parts (a rack cannot generate them)"
+                                    : "teeth on concave parts sharper than the shaper's pitch radius",
+                               "teeth");
     double min_cc = kInf;
     for (int t = 0; t < z; ++t) {
       const double st = g.tooth[static_cast<std::size_t>(t)].s;
@@ -378,8 +379,9 @@ MeshedPair mesh_pair(const PitchCurve& driver, const PitchCurve& driven, double 
     e = std::min({e, ea, eb});
   }
   {
-    ToothCheck kc = tooth_check("contact_ratio", pair,
-                  fmt::format("smallest contact ratio of a tooth pair (≥ {:.2f})", s.limits.min_contact_ratio), "");
+    ToothCheck kc =
+        tooth_check("contact_ratio", pair,
+                    fmt::format("smallest contact ratio of a tooth pair (≥ {:.2f})", s.limits.min_contact_ratio), "");
     kc.value = *std::min_element(out.contact_ratio.begin(), out.contact_ratio.end());
     for (int t = 0; t < z1; ++t)
       if (out.contact_ratio[static_cast<std::size_t>(t)] < s.limits.min_contact_ratio) kc.failing.push_back(t);

@@ -88,8 +88,8 @@ PitchPair pitch_pair(const std::vector<double>& ratio, double a) {
     const double i = ratio[j];
     c1.theta[j] = h * static_cast<double>(j);
     c2.theta[j] = d2[j];
-    c1.r[j] = a / (1.0 + i);       // Litvin: r1 = a/(1 + i)
-    c2.r[j] = a * i / (1.0 + i);   // r2 = a − r1
+    c1.r[j] = a / (1.0 + i);      // Litvin: r1 = a/(1 + i)
+    c2.r[j] = a * i / (1.0 + i);  // r2 = a − r1
     dr1[j] = -a * di[j] / ((1.0 + i) * (1.0 + i));
   }
   c1.turn = kTwoPi;

@@ -110,8 +110,10 @@ std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) 
     if (n == 0) break;
     if (out.size() + static_cast<std::size_t>(n) > max_bytes) {
       ::close(fd);
-      throw unreadable(path, fmt::format("is more than the {} this kind of file may have", byte_text(static_cast<double>(max_bytes))),
-                       "check that this is the right file");
+      throw unreadable(
+          path,
+          fmt::format("is more than the {} this kind of file may have", byte_text(static_cast<double>(max_bytes))),
+          "check that this is the right file");
     }
     out.append(buf, static_cast<std::size_t>(n));
   }

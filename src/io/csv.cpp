@@ -49,9 +49,10 @@ std::size_t find_column(const std::vector<std::string>& header, std::string_view
 
 [[noreturn]] void bad_number(const std::string& file, int line, std::size_t row, std::size_t col,
                              const std::string& name, std::string_view s) {
-  throw InputError(Problem{file, line, static_cast<int>(col) + 1, fmt::format("row {}, column {}", row, excerpt(name, 60)),
-                           s.empty() ? std::string("empty cell") : fmt::format("'{}' is not a finite number", excerpt(s, 40)),
-                           s.empty() ? "a number is needed" : "use a plain decimal number"});
+  throw InputError(
+      Problem{file, line, static_cast<int>(col) + 1, fmt::format("row {}, column {}", row, excerpt(name, 60)),
+              s.empty() ? std::string("empty cell") : fmt::format("'{}' is not a finite number", excerpt(s, 40)),
+              s.empty() ? "a number is needed" : "use a plain decimal number"});
 }
 }  // namespace
 
@@ -145,7 +146,7 @@ CsvReader::CsvReader(std::string text, std::string name) : src_(std::make_unique
 }
 
 void CsvReader::read_header() {
-  src_->peek();  // the first block
+  src_->peek();                                                              // the first block
   if (src_->buf.compare(src_->pos, 3, "\xEF\xBB\xBF") == 0) src_->pos += 3;  // a UTF-8 byte-order mark
   int line = 0;
   if (!record(header_, line)) throw InputError(Problem{file_, 0, 0, "", "empty CSV file", "a header row is needed"});

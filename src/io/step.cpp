@@ -17,39 +17,39 @@
 #ifdef TDK_HAVE_OCCT
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
-#include <BRepBuilderAPI_MakeWire.hxx>
-#include <GeomAPI_Interpolate.hxx>
-#include <GeomAPI_PointsToBSpline.hxx>
-#include <GeomFill.hxx>
-#include <Geom_Surface.hxx>
-#include <TColStd_HArray1OfReal.hxx>
-#include <TColgp_Array1OfPnt.hxx>
-#include <TColStd_Array1OfReal.hxx>
-#include <Geom_BSplineCurve.hxx>
-#include <Message.hxx>
-#include <Message_Messenger.hxx>
-#include <Message_PrinterOStream.hxx>
-#include <TColgp_HArray1OfPnt.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeSolid.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
-#include <BRepLib.hxx>
-#include <TopoDS_Shell.hxx>
-#include <TopoDS_Solid.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
+#include <BRepLib.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
+#include <GeomAPI_Interpolate.hxx>
+#include <GeomAPI_PointsToBSpline.hxx>
+#include <GeomFill.hxx>
+#include <Geom_BSplineCurve.hxx>
+#include <Geom_Surface.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColStd_HArray1OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
+#include <TColgp_HArray1OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
+#include <TopoDS_Shell.hxx>
+#include <TopoDS_Solid.hxx>
 #include <TopoDS_Wire.hxx>
 #include <gp_Ax1.hxx>
 #include <gp_Trsf.hxx>
@@ -100,9 +100,10 @@ std::vector<Loop> clean_loops(const Prism& p) {
   add(p.outer, true);
   for (const Loop& h : p.holes) add(h, false);
   if (!rings_are_simple(rings))
-    throw RuntimeError(fmt::format("part '{}': its outline or a hole crosses itself or another, so it bounds no "
-                                   "solid; nothing is written for it",
-                                   p.name));
+    throw RuntimeError(
+        fmt::format("part '{}': its outline or a hole crosses itself or another, so it bounds no "
+                    "solid; nothing is written for it",
+                    p.name));
   return rings;
 }
 
@@ -299,12 +300,14 @@ void write_step(const std::filesystem::path& path, const Loft& l) {
   // Each ring a periodic cubic B-spline through its points at the parameters 2πi/n (2π closes it).
   Handle(TColStd_HArray1OfReal) u = new TColStd_HArray1OfReal(1, static_cast<int>(n) + 1);
   for (std::size_t i = 0; i <= n; ++i)
-    u->SetValue(static_cast<int>(i) + 1, 2.0 * 3.14159265358979323846 * static_cast<double>(i) / static_cast<double>(n));
+    u->SetValue(static_cast<int>(i) + 1,
+                2.0 * 3.14159265358979323846 * static_cast<double>(i) / static_cast<double>(n));
   std::vector<Handle(Geom_BSplineCurve)> ring;
   for (const auto& r : l.rings) {
     if (r.size() != n) throw RuntimeError(fmt::format("STEP: the rings of '{}' differ in size", l.name));
     Handle(TColgp_HArray1OfPnt) p = new TColgp_HArray1OfPnt(1, static_cast<int>(n));
-    for (std::size_t i = 0; i < n; ++i) p->SetValue(static_cast<int>(i) + 1, gp_Pnt(r[i][0] * kMm, r[i][1] * kMm, r[i][2] * kMm));
+    for (std::size_t i = 0; i < n; ++i)
+      p->SetValue(static_cast<int>(i) + 1, gp_Pnt(r[i][0] * kMm, r[i][1] * kMm, r[i][2] * kMm));
     GeomAPI_Interpolate ip(p, u, Standard_True, 1e-9);
     ip.Perform();
     if (!ip.IsDone()) throw RuntimeError(fmt::format("STEP: a ring of '{}' cannot be interpolated", l.name));

@@ -99,23 +99,25 @@ void check_nesting(std::string_view text, const std::string& file) {
   };
   std::vector<Open> stack;
   int line = 1, col = 1;
-  int header = 0;     // levels of the current [table] header
-  int segments = 1;   // segments of the key being read
-  bool key = true;    // reading a key (else a value)
+  int header = 0;    // levels of the current [table] header
+  int segments = 1;  // segments of the key being read
+  bool key = true;   // reading a key (else a value)
   bool line_start = true;
-  int depth = 0;      // depth of the value being read
+  int depth = 0;  // depth of the value being read
   auto refuse = [&](int d) {
-    throw InputError(Problem{file, line, col, "",
-                             fmt::format("keys and values nest {} levels deep here; a study may nest at most {}", d,
-                                         Study::kMaxDepth),
-                             "check this line for a runaway dotted key, table header or nested array"});
+    throw InputError(Problem{
+        file, line, col, "",
+        fmt::format("keys and values nest {} levels deep here; a study may nest at most {}", d, Study::kMaxDepth),
+        "check this line for a runaway dotted key, table header or nested array"});
   };
   const std::size_t n = text.size();
   std::size_t i = 0;
   auto advance = [&](std::size_t k) {
     for (std::size_t e = std::min(n, i + k); i < e; ++i) {
-      if (text[i] == '\n') ++line, col = 1;
-      else ++col;
+      if (text[i] == '\n')
+        ++line, col = 1;
+      else
+        ++col;
     }
   };
   // Skips a string starting at text[i] (a quote); multi-line strings when tripled.
@@ -202,14 +204,18 @@ void check_nesting(std::string_view text, const std::string& file) {
     if (c == '[' || c == '{') {
       stack.push_back({c, depth});
       if (depth + 1 > Study::kMaxDepth) refuse(depth + 1);
-      if (c == '[') depth += 1;
-      else key = true, segments = 1;
+      if (c == '[')
+        depth += 1;
+      else
+        key = true, segments = 1;
     } else if ((c == ']' || c == '}') && !stack.empty()) {
       depth = stack.back().base;
       stack.pop_back();
     } else if (c == ',' && !stack.empty()) {
-      if (stack.back().kind == '{') key = true, segments = 1;
-      else depth = stack.back().base + 1;
+      if (stack.back().kind == '{')
+        key = true, segments = 1;
+      else
+        depth = stack.back().base + 1;
     }
     advance(1);
   }
@@ -219,7 +225,8 @@ void check_nesting(std::string_view text, const std::string& file) {
 toml::table parse_toml(std::string_view text, const std::string& file) {
   check_nesting(text, file);
   try {
-    return building(fmt::format("the TOML tree of {}", file), [&] { return toml::parse(text, std::string_view(file)); });
+    return building(fmt::format("the TOML tree of {}", file),
+                    [&] { return toml::parse(text, std::string_view(file)); });
   } catch (const toml::parse_error& e) {
     const auto& src = e.source();
     throw InputError(Problem{file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column), "",
@@ -359,12 +366,14 @@ void Study::apply_overrides(const Overrides& o) {
       if (const auto* arr = node->as_array(); arr && !arr->empty() && arr->get(0)->is_table())
         refuse(fmt::format("`{}` is an array of tables", where),
                fmt::format("address one entry: --set {}[0].{}", where, (*parts)[k + 1].name));
-      else refuse(fmt::format("`{}` is {}, not a table", where, type_name(*node)), "");
+      else
+        refuse(fmt::format("`{}` is {}, not a table", where, type_name(*node)), "");
       ok = false;
     }
     if (!ok) continue;
     // A whole table or array of tables is never replaced by a plain value.
-    const bool new_is_table = is_toml && parsed.get("v") && (parsed.get("v")->is_table() || parsed.get("v")->is_array());
+    const bool new_is_table =
+        is_toml && parsed.get("v") && (parsed.get("v")->is_table() || parsed.get("v")->is_array());
     if (node && !new_is_table) {
       if (node->is_table()) {
         refuse(fmt::format("`{}` is a table; set one of its keys", where), fmt::format("--set {}.KEY=VALUE", where));
@@ -385,8 +394,10 @@ void Study::apply_overrides(const Overrides& o) {
         t->insert_or_assign(leaf.name, v);
       }
     };
-    if (is_toml && parsed.contains("v")) assign(*parsed.get("v"));
-    else assign(value);
+    if (is_toml && parsed.contains("v"))
+      assign(*parsed.get("v"));
+    else
+      assign(value);
   }
 }
 
@@ -519,7 +530,8 @@ double Section::checked_number(std::string_view key, std::optional<double> def, 
 }
 
 double Section::quantity(std::string_view key, Unit u, std::optional<double> def, Bounds b) {
-  TDK_ASSERT(u.suffix.empty() || (key.size() > u.suffix.size() && key.substr(key.size() - u.suffix.size()) == u.suffix));
+  TDK_ASSERT(u.suffix.empty() ||
+             (key.size() > u.suffix.size() && key.substr(key.size() - u.suffix.size()) == u.suffix));
   // Bounds are given in SI by the caller; check in the file's unit so the message reads naturally.
   Bounds bu = b;
   bu.lo = b.lo / u.to_si;
@@ -540,7 +552,8 @@ long long Section::integer(std::string_view key, std::optional<long long> def, l
   long long v = 0;
   if (const auto* i = n->as_integer()) {
     v = i->get();
-  } else if (const auto* f = n->as_floating_point(); f && std::floor(f->get()) == f->get() && std::fabs(f->get()) < 9e15) {
+  } else if (const auto* f = n->as_floating_point();
+             f && std::floor(f->get()) == f->get() && std::fabs(f->get()) < 9e15) {
     v = static_cast<long long>(f->get());
   } else {
     st_->add_problem(n, key_path(key),
@@ -647,8 +660,8 @@ std::vector<double> Section::checked_numbers(std::string_view key, std::optional
   return out;
 }
 
-std::vector<double> Section::quantities(std::string_view key, Unit u, std::optional<std::vector<double>> def,
-                                        Bounds b, std::size_t min_count, std::size_t max_count) {
+std::vector<double> Section::quantities(std::string_view key, Unit u, std::optional<std::vector<double>> def, Bounds b,
+                                        std::size_t min_count, std::size_t max_count) {
   Bounds bu = b;
   bu.lo = b.lo / u.to_si;
   bu.hi = b.hi / u.to_si;
@@ -681,8 +694,10 @@ std::vector<std::string> Section::strings(std::string_view key, std::optional<st
   }
   for (std::size_t i = 0; i < arr->size(); ++i) {
     const toml::node* e = arr->get(i);
-    if (const auto* s = e->as_string()) out.push_back(s->get());
-    else st_->add_problem(e, fmt::format("{}[{}]", key_path(key), i), "expected a string", "");
+    if (const auto* s = e->as_string())
+      out.push_back(s->get());
+    else
+      st_->add_problem(e, fmt::format("{}[{}]", key_path(key), i), "expected a string", "");
   }
   return out;
 }
@@ -690,7 +705,8 @@ std::vector<std::string> Section::strings(std::string_view key, std::optional<st
 Section Section::section(std::string_view key, bool required) {
   const toml::node* n = get(key);
   if (!n) {
-    if (required) st_->add_problem(t_, key_path(key), "missing required section", fmt::format("add a [{}] table", key_path(key)));
+    if (required)
+      st_->add_problem(t_, key_path(key), "missing required section", fmt::format("add a [{}] table", key_path(key)));
     return Section(st_, nullptr, key_path(key));
   }
   auto* t = const_cast<toml::node*>(n)->as_table();

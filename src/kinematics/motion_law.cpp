@@ -93,9 +93,7 @@ LawPoint evaluate(MotionLaw law, double u) {
   u = std::clamp(u, 0.0, 1.0);
   LawPoint r;
   switch (law) {
-    case MotionLaw::kUniform:
-      r = {u, 1.0, 0.0, 0.0};
-      break;
+    case MotionLaw::kUniform: r = {u, 1.0, 0.0, 0.0}; break;
     case MotionLaw::kConstantAcceleration:
       if (u < 0.5)
         r = {2.0 * u * u, 4.0 * u, 4.0, 0.0};
@@ -125,12 +123,8 @@ LawPoint evaluate(MotionLaw law, double u) {
            840.0 * w * (1.0 - 5.0 * w)};
       break;
     }
-    case MotionLaw::kModifiedTrapezoid:
-      r = eval_pieces(modified_trapezoid(), u);
-      break;
-    case MotionLaw::kModifiedSine:
-      r = eval_pieces(modified_sine(), u);
-      break;
+    case MotionLaw::kModifiedTrapezoid: r = eval_pieces(modified_trapezoid(), u); break;
+    case MotionLaw::kModifiedSine: r = eval_pieces(modified_sine(), u); break;
   }
   return r;
 }
@@ -138,14 +132,10 @@ LawPoint evaluate(MotionLaw law, double u) {
 LawPeaks peaks(MotionLaw law) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   switch (law) {
-    case MotionLaw::kUniform:
-      return {1.0, 0.0, 0.0};
-    case MotionLaw::kConstantAcceleration:
-      return {2.0, 4.0, kInf};  // S'' jumps from +4 to −4 at u = 1/2
-    case MotionLaw::kHarmonic:
-      return {kPi / 2.0, kPi * kPi / 2.0, kPi * kPi * kPi / 2.0};
-    case MotionLaw::kCycloidal:
-      return {2.0, 2.0 * kPi, 4.0 * kPi * kPi};
+    case MotionLaw::kUniform: return {1.0, 0.0, 0.0};
+    case MotionLaw::kConstantAcceleration: return {2.0, 4.0, kInf};  // S'' jumps from +4 to −4 at u = 1/2
+    case MotionLaw::kHarmonic: return {kPi / 2.0, kPi * kPi / 2.0, kPi * kPi * kPi / 2.0};
+    case MotionLaw::kCycloidal: return {2.0, 2.0 * kPi, 4.0 * kPi * kPi};
     case MotionLaw::kPoly345:
       // S' peaks at u = 1/2; S'' at u = 1/2 ± √3/6; |S'''| at the ends (60) and 30 at u = 1/2.
       return {15.0 / 8.0, 10.0 / std::sqrt(3.0), 60.0};
@@ -181,10 +171,10 @@ const char* to_string(MotionLaw law) {
 }
 
 const std::vector<MotionLaw>& all_motion_laws() {
-  static const std::vector<MotionLaw> v = {
-      MotionLaw::kUniform,   MotionLaw::kConstantAcceleration, MotionLaw::kHarmonic,
-      MotionLaw::kCycloidal, MotionLaw::kPoly345,              MotionLaw::kPoly4567,
-      MotionLaw::kModifiedTrapezoid, MotionLaw::kModifiedSine};
+  static const std::vector<MotionLaw> v = {MotionLaw::kUniform,           MotionLaw::kConstantAcceleration,
+                                           MotionLaw::kHarmonic,          MotionLaw::kCycloidal,
+                                           MotionLaw::kPoly345,           MotionLaw::kPoly4567,
+                                           MotionLaw::kModifiedTrapezoid, MotionLaw::kModifiedSine};
   return v;
 }
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <numeric>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "tdk/optim/random.hpp"
 
@@ -218,8 +218,7 @@ Result nelder_mead(const Objective& f, std::vector<double> x0, const Box& box, c
     const std::size_t ib = idx[0], iw = idx[n], isw = idx[n - 1];
     double size = 0.0;
     for (std::size_t k = 0; k <= n; ++k)
-      for (std::size_t i = 0; i < n; ++i)
-        size = std::max(size, std::abs(s[k][i] - s[ib][i]) / (box.hi[i] - box.lo[i]));
+      for (std::size_t i = 0; i < n; ++i) size = std::max(size, std::abs(s[k][i] - s[ib][i]) / (box.hi[i] - box.lo[i]));
     if (fs[iw] - fs[ib] <= o.tol_f * (1.0 + std::abs(fs[ib])) && size <= o.tol_x) {
       converged = true;
       break;
@@ -250,7 +249,8 @@ Result nelder_mead(const Objective& f, std::vector<double> x0, const Box& box, c
       fs[iw] = fr;
     } else {
       const bool outside = fr < fs[iw];
-      for (std::size_t i = 0; i < n; ++i) xc[i] = outside ? c[i] + 0.5 * (xr[i] - c[i]) : c[i] + 0.5 * (s[iw][i] - c[i]);
+      for (std::size_t i = 0; i < n; ++i)
+        xc[i] = outside ? c[i] + 0.5 * (xr[i] - c[i]) : c[i] + 0.5 * (s[iw][i] - c[i]);
       const double fc = eval(xc);
       if (fc < std::min(fr, fs[iw])) {
         s[iw] = xc;
@@ -304,7 +304,8 @@ Result levenberg_marquardt(const Residuals& rf, std::vector<double> x, std::size
       xt[j] = x[j] - h;
       rf(xt, rm);
       ev += 2;
-      for (std::size_t i = 0; i < m; ++i) J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (rp[i] - rm[i]) / (2 * h);
+      for (std::size_t i = 0; i < m; ++i)
+        J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (rp[i] - rm[i]) / (2 * h);
     }
     for (std::size_t i = 0; i < m; ++i) rv(static_cast<Eigen::Index>(i)) = r[i];
     const Eigen::MatrixXd JtJ = J.transpose() * J;
@@ -325,7 +326,8 @@ Result levenberg_marquardt(const Residuals& rf, std::vector<double> x, std::size
       const double ft = sumsq(rp);
       if (std::isfinite(ft) && ft < fx) {
         double rel = 0.0;
-        for (std::size_t j = 0; j < n; ++j) rel = std::max(rel, std::abs(dx(static_cast<Eigen::Index>(j))) / std::max(1e-300, std::abs(x[j]) + 1e-12));
+        for (std::size_t j = 0; j < n; ++j)
+          rel = std::max(rel, std::abs(dx(static_cast<Eigen::Index>(j))) / std::max(1e-300, std::abs(x[j]) + 1e-12));
         x = xt;
         r = rp;
         const double dec = fx - ft;

@@ -19,14 +19,14 @@ using tdk::units::kTwoPi;
 void add(std::vector<Problem>& p, std::string key, std::string message, std::string hint = {}) {
   p.push_back(Problem{"", 0, 0, std::move(key), std::move(message), std::move(hint)});
 }
-constexpr double kPenalty = 100.0;  // objective metres per metre-equivalent of violation
+constexpr double kPenalty = 100.0;   // objective metres per metre-equivalent of violation
 constexpr double kCapPenalty = 1e4;  // the designer's caps are hard: 0.01 mm over a cap costs 100 mm
 // The requirements' margins in the search, for the difference between the search grid (ratio
 // kinematics) and the reported design (through the gears, 3,600 samples); the picking depth has the
 // same length margin, its chord read at q3's timing between samples (PoseSamples::pick_end_offset).
 constexpr double kReqMarginAngle = 0.25 * 0.017453292519943295;
 constexpr double kReqMarginLength = 0.3e-3;
-constexpr int kGeom = 7;           // A_x, A_y, L1, L2, θ10, θ20, clamp offset
+constexpr int kGeom = 7;  // A_x, A_y, L1, L2, θ10, θ20, clamp offset
 
 // Precomputed harmonics on the grid, and the evaluation of one candidate.
 // The mechanism's geometry from the first kGeom entries of a search vector, in that order.
@@ -49,8 +49,8 @@ struct Evaluator {
   std::vector<double> cosk, sink;  // [j * k + h]
   double lowest_pose;
   std::vector<double> qphi_;  // pose angles wrapped to [−π, π]
-  double margin_;  // 1: 1 % of the ratio, 0.2° of slope, 0.2 mm of radius and depth; 0: none
-  PlantingSpec planting_;  // the metric definitions; tray edge and soil surface default to the target poses
+  double margin_;             // 1: 1 % of the ratio, 0.2° of slope, 0.2 mm of radius and depth; 0: none
+  PlantingSpec planting_;     // the metric definitions; tray edge and soil surface default to the target poses
 
   Evaluator(const std::vector<Pose>& poses, const BuildableOptions& opt, int samples, double margin)
       : q(poses), o(opt), m(samples), k(opt.harmonics), margin_(margin) {
@@ -72,10 +72,10 @@ struct Evaluator {
     // fewer poses has to say which of its poses play those roles (the capability does).
     for (const auto& [key, pose] : metric_poses(planting_))
       if (pose < 0 || static_cast<std::size_t>(pose) >= q.size())
-        throw InputError(Problem{"", 0, 0, std::string("planting.") + key,
-                                 fmt::format("pose {} (zero-based {}) does not exist: there are {} poses", pose + 1, pose,
-                                             q.size()),
-                                 "name which key pose plays this role"});
+        throw InputError(
+            Problem{"", 0, 0, std::string("planting.") + key,
+                    fmt::format("pose {} (zero-based {}) does not exist: there are {} poses", pose + 1, pose, q.size()),
+                    "name which key pose plays this role"});
     if (!planting_.tray_edge) planting_.tray_edge = q[static_cast<std::size_t>(planting_.picking_pose)].p();
     if (!planting_.surface_y)
       planting_.surface_y = 0.5 * (q[static_cast<std::size_t>(planting_.hole_pose_a)].y +
@@ -98,7 +98,8 @@ struct Evaluator {
   void residuals(const std::vector<double>& z, std::vector<double>& r) const {
     const auto um = static_cast<std::size_t>(m);
     const auto nx = static_cast<std::size_t>(kGeom + 2 * k);
-    std::vector<double> ip = inv_ratio_from_fourier(std::vector<double>(z.begin() + kGeom, z.begin() + static_cast<long>(nx)), m);
+    std::vector<double> ip =
+        inv_ratio_from_fourier(std::vector<double>(z.begin() + kGeom, z.begin() + static_cast<long>(nx)), m);
     std::vector<double> psi(um + 1, 0.0);
     const double hstep = kTwoPi / m;
     for (std::size_t j = 0; j < um; ++j) psi[j + 1] = psi[j] + 0.5 * hstep * (ip[j] + ip[(j + 1) % um]);
@@ -168,7 +169,7 @@ struct Evaluator {
     const double hstep = kTwoPi / m;
     double ks = 0.0;
     for (std::size_t j = 0; j < um; ++j) {
-      ip[j] = g[j] / mean;  // ψ′
+      ip[j] = g[j] / mean;                              // ψ′
       ks += std::sqrt(ip[j]) / static_cast<double>(m);  // mean of I^(−1/2)
     }
     psi[0] = 0.0;
@@ -189,7 +190,8 @@ struct Evaluator {
       r4max = std::max(r4max, a34 * i34 / (1.0 + i34));  // seed 002, eq. (12) for the planet
     }
     const double smax = std::atan(tmax);
-    v_ratio = std::max(0.0, std::log(rmax / o.ratio_max) + 0.01 * margin_) + std::max(0.0, std::log(o.ratio_min / rmin) + 0.01 * margin_);
+    v_ratio = std::max(0.0, std::log(rmax / o.ratio_max) + 0.01 * margin_) +
+              std::max(0.0, std::log(o.ratio_min / rmin) + 0.01 * margin_);
     v_slope = std::max(0.0, smax - o.max_slope + 0.0035 * margin_);
     const double gearbox = L1 + r4max + o.gearbox_allowance;
     const double v_gear = std::max(0.0, gearbox - o.max_gearbox_radius + 2e-4 * margin_) + std::max(0.0, -a34);
@@ -356,8 +358,8 @@ BuildableResult result_of(const std::vector<Pose>& q, const std::vector<double>&
     PoseResidual pr;
     const auto j = static_cast<std::size_t>(det.assign[i]);
     pr.alpha = alphas.empty() ? h * static_cast<double>(j) : alphas[i];
-    pr.reached = clamp_pose(r.design, pr.alpha,
-                            alphas.empty() ? psi[j] : Evaluator::psi_at(psi, r.design.inv_ratio, pr.alpha));
+    pr.reached =
+        clamp_pose(r.design, pr.alpha, alphas.empty() ? psi[j] : Evaluator::psi_at(psi, r.design.inv_ratio, pr.alpha));
     pr.position_error = std::hypot(pr.reached.x - q[i].x, pr.reached.y - q[i].y);
     pr.angle_error = kinematics::wrap_pi(pr.reached.phi - q[i].phi);
     r.design.pose_alpha.push_back(pr.alpha);
@@ -475,36 +477,42 @@ std::vector<Problem> validate(const BuildableOptions& o) {
     add(p, "buildable.final_samples", fmt::format("final_samples = {} must be at least 8", o.final_samples));
   if (!(o.ratio_min > 0.0 && o.ratio_min < 1.0))
     add(p, "buildable.ratio_min",
-          fmt::format("ratio_min = {:g} must lie in (0, 1): a closing gear needs mean(1/I) = 1, so I < 1 somewhere "
-                      "unless I ≡ 1",
-                      o.ratio_min));
+        fmt::format("ratio_min = {:g} must lie in (0, 1): a closing gear needs mean(1/I) = 1, so I < 1 somewhere "
+                    "unless I ≡ 1",
+                    o.ratio_min));
   if (!(o.ratio_max > 1.0))
     add(p, "buildable.ratio_max",
-          fmt::format("ratio_max = {:g} must exceed 1: a closing gear needs I > 1 somewhere unless I ≡ 1", o.ratio_max));
+        fmt::format("ratio_max = {:g} must exceed 1: a closing gear needs I > 1 somewhere unless I ≡ 1", o.ratio_max));
   if (!(o.max_slope > 0.0 && o.max_slope < units::to_rad(86.0)))
     add(p, "buildable.max_slope_deg", fmt::format("max_slope_deg = {:g} must lie in (0, 86)", to_deg(o.max_slope)));
   if (!(o.a12 > 0.0)) add(p, "gears.a12_mm", fmt::format("a12_mm = {:g} must be positive", to_mm(o.a12)));
   if (!(o.L1_min > o.a12))
-    add(p, "buildable.L1_min_mm", fmt::format("L1_min_mm = {:g} must exceed a12 = {:g} mm (the second stage needs room)",
-                                             to_mm(o.L1_min), to_mm(o.a12)));
+    add(p, "buildable.L1_min_mm",
+        fmt::format("L1_min_mm = {:g} must exceed a12 = {:g} mm (the second stage needs room)", to_mm(o.L1_min),
+                    to_mm(o.a12)));
   if (!(o.L1_max > o.L1_min))
     add(p, "buildable.L1_max_mm",
-          fmt::format("L1_max_mm = {:g} must exceed L1_min_mm = {:g}: the bounds are empty", to_mm(o.L1_max), to_mm(o.L1_min)));
-  if (!(o.L2_min > 0.0)) add(p, "buildable.L2_min_mm", fmt::format("L2_min_mm = {:g} must be positive", to_mm(o.L2_min)));
+        fmt::format("L1_max_mm = {:g} must exceed L1_min_mm = {:g}: the bounds are empty", to_mm(o.L1_max),
+                    to_mm(o.L1_min)));
+  if (!(o.L2_min > 0.0))
+    add(p, "buildable.L2_min_mm", fmt::format("L2_min_mm = {:g} must be positive", to_mm(o.L2_min)));
   if (!(o.L2_max > o.L2_min))
     add(p, "buildable.L2_max_mm",
-          fmt::format("L2_max_mm = {:g} must exceed L2_min_mm = {:g}: the bounds are empty", to_mm(o.L2_max), to_mm(o.L2_min)));
+        fmt::format("L2_max_mm = {:g} must exceed L2_min_mm = {:g}: the bounds are empty", to_mm(o.L2_max),
+                    to_mm(o.L2_min)));
   if (!(o.max_gearbox_radius > o.L1_min))
     add(p, "buildable.max_gearbox_radius_mm",
-          fmt::format("max_gearbox_radius_mm = {:g} must exceed the smallest carrier length L1_min_mm = {:g}",
-                      to_mm(o.max_gearbox_radius), to_mm(o.L1_min)));
-  if (!(o.pivot_box > 0.0)) add(p, "buildable.pivot_box_mm", fmt::format("pivot_box_mm = {:g} must be positive", to_mm(o.pivot_box)));
+        fmt::format("max_gearbox_radius_mm = {:g} must exceed the smallest carrier length L1_min_mm = {:g}",
+                    to_mm(o.max_gearbox_radius), to_mm(o.L1_min)));
+  if (!(o.pivot_box > 0.0))
+    add(p, "buildable.pivot_box_mm", fmt::format("pivot_box_mm = {:g} must be positive", to_mm(o.pivot_box)));
   if (o.starts < 1) add(p, "buildable.starts", fmt::format("starts = {} must be at least 1", o.starts));
-  if (o.generations < 1) add(p, "buildable.generations", fmt::format("generations = {} must be at least 1", o.generations));
+  if (o.generations < 1)
+    add(p, "buildable.generations", fmt::format("generations = {} must be at least 1", o.generations));
   if (o.population != 0 && o.population < 4)
     add(p, "buildable.population",
-          fmt::format("population = {}: so few individuals cannot evolve (each trial mixes three others)", o.population),
-          "give at least 4, or 0 for 12 x the unknowns");
+        fmt::format("population = {}: so few individuals cannot evolve (each trial mixes three others)", o.population),
+        "give at least 4, or 0 for 12 x the unknowns");
   return p;
 }
 
@@ -558,16 +566,14 @@ BuildableResult synthesize_buildable(const std::vector<Pose>& q, const Buildable
     // Without requirements the gear-train penalties are mild and the plain DE is kept (on Table 2 it
     // finds 16.55 mm; the ε form 16.70 mm, and alternating the two per start still 16.55 mm). Both
     // use DE/current-to-best/1: DE/rand/1 with ε reaches only 66 mm in the same 600 generations.
-    const optim::Result r =
-        o.requirements.enforce != 0
-            ? static_cast<optim::Result>(optim::differential_evolution_eps(
-                  [&ev](const std::vector<double>& x) {
-                    double v = 0.0;
-                    const double m = ev(x, nullptr, &v);
-                    return std::pair<double, double>{m, v};
-                  },
-                  box, de))
-            : optim::differential_evolution(f, box, de);
+    const optim::Result r = o.requirements.enforce != 0 ? static_cast<optim::Result>(optim::differential_evolution_eps(
+                                                              [&ev](const std::vector<double>& x) {
+                                                                double v = 0.0;
+                                                                const double m = ev(x, nullptr, &v);
+                                                                return std::pair<double, double>{m, v};
+                                                              },
+                                                              box, de))
+                                                        : optim::differential_evolution(f, box, de);
     evals += r.evaluations;
     optim::NelderMeadOptions nm;
     nm.max_evaluations = 4000;

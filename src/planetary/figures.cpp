@@ -138,7 +138,8 @@ plot::Figure flank_figure(const StudySpec& s, const DesignRun& r, const std::vec
   f.y2label = "loaded flank (+1 drive, −1 coast)";
   f.y2min = -1.3;
   f.y2max = 1.3;
-  f.line_right(adeg, std::vector<double>(load.flank.begin(), load.flank.end()), "flank: + drive (planet lags), − coast (leads)");
+  f.line_right(adeg, std::vector<double>(load.flank.begin(), load.flank.end()),
+               "flank: + drive (planet lags), − coast (leads)");
   f.hline(0.0);
   return f;
 }

@@ -140,9 +140,9 @@ Metrics compute_metrics(const TrainDesign& d, const TrainGears& g, const Traject
 }
 
 const std::vector<std::string>& requirement_names() {
-  static const std::vector<std::string> names = {"picking_angle",  "pushing_angle", "angle_difference",
-                                                 "picking_depth",  "gearbox_radius", "planting_depth",
-                                                 "hole_width",     "uprightness",    "tray_clearance"};
+  static const std::vector<std::string> names = {"picking_angle", "pushing_angle",  "angle_difference",
+                                                 "picking_depth", "gearbox_radius", "planting_depth",
+                                                 "hole_width",    "uprightness",    "tray_clearance"};
   return names;
 }
 
@@ -185,8 +185,8 @@ CheckList requirement_checks(const Metrics& m, const Requirements& r) {
   CheckList c;
   c.add(make_check("planetary.picking_angle", "picking angle (clamp at q1)", "deg", to_deg(m.picking_angle),
                    to_deg(r.picking_angle_min), to_deg(r.picking_angle_max), "Chen et al. 2026, §1.2.1 (1)"));
-  c.add(make_check("planetary.pushing_angle", "pushing angle (clamp at the lowest point)", "deg", to_deg(m.pushing_angle),
-                   to_deg(r.pushing_angle_min), inf, "Chen et al. 2026, §1.2.1 (5)"));
+  c.add(make_check("planetary.pushing_angle", "pushing angle (clamp at the lowest point)", "deg",
+                   to_deg(m.pushing_angle), to_deg(r.pushing_angle_min), inf, "Chen et al. 2026, §1.2.1 (5)"));
   c.add(make_check("planetary.angle_difference", "pushing − picking angle", "deg", to_deg(m.angle_difference),
                    to_deg(r.difference_min), to_deg(r.difference_max), "Chen et al. 2026, §1.2.1 (9)"));
   c.add(make_check("planetary.picking_depth", "picking depth (chord q1–q3)", "mm", to_mm(m.picking_depth),
@@ -199,8 +199,9 @@ CheckList requirement_checks(const Metrics& m, const Requirements& r) {
                    -inf, to_mm(r.hole_width_max), "Chen et al. 2026, §1.2.1 (6)"));
   c.add(make_check("planetary.uprightness", "uprightness (seedling axis to the ground at planting)", "deg",
                    to_deg(m.uprightness), to_deg(r.uprightness_min), 90.0, "Chen et al. 2026, §1.2.1 (8)"));
-  c.add(make_check("planetary.tray_clearance", "clamp clear of the seedling box, q3 → q10", "mm", to_mm(m.tray_clearance),
-                   to_mm(r.tray_clearance_min), inf, "Chen et al. 2026, §1.2.1 (4) and Table 1 (q4)"));
+  c.add(make_check("planetary.tray_clearance", "clamp clear of the seedling box, q3 → q10", "mm",
+                   to_mm(m.tray_clearance), to_mm(r.tray_clearance_min), inf,
+                   "Chen et al. 2026, §1.2.1 (4) and Table 1 (q4)"));
   // Say which requirements the search enforced.
   for (auto& k : c.checks)
     for (unsigned i = 0; i < kRequirementCount; ++i)
@@ -243,8 +244,8 @@ FlankLoad flank_load(const TrainDesign& d, const Trajectory& t, const ToleranceS
   return f;
 }
 
-ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base, const PlantingSpec& s,
-                                const ToleranceSpec& ts, const RunOptions& run) {
+ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base,
+                                const PlantingSpec& s, const ToleranceSpec& ts, const RunOptions& run) {
   ToleranceResult r;
   r.runs = ts.runs;
   auto mean_of = [](const std::vector<double>& v) {

@@ -31,8 +31,9 @@ std::array<double, 3> eq3_coefficients(const std::vector<Pose>& q, const Vec2& B
   const double xb = B1.x(), yb = B1.y(), x1 = q[0].x, y1 = q[0].y, xi = q[i].x, yi = q[i].y;
   const double c1 = 2.0 * (xb * (1 - c) + yb * s + x1 * c - y1 * s - xi);
   const double c2 = 2.0 * (yb * (1 - c) - xb * s + y1 * c + x1 * s - yi);
-  const double c3 = 2.0 * (yi * xb - xi * yb + xi * y1 - yi * x1) * s + 2.0 * (xi * xb + yi * yb - xi * x1 - yi * y1) * c -
-                    2.0 * yb * y1 - 2.0 * xb * x1 + yi * yi + xi * xi + y1 * y1 + x1 * x1;
+  const double c3 = 2.0 * (yi * xb - xi * yb + xi * y1 - yi * x1) * s +
+                    2.0 * (xi * xb + yi * yb - xi * x1 - yi * y1) * c - 2.0 * yb * y1 - 2.0 * xb * x1 + yi * yi +
+                    xi * xi + y1 * y1 + x1 * x1;
   return {c1, c2, c3};
 }
 
@@ -105,7 +106,7 @@ ChainSummary summarize_chain(const std::vector<Pose>& q, const Vec2& A, const Ve
   const double n = static_cast<double>(q.size());
   c.L1_mean = m / n;
   c.L1_std = std::sqrt(std::max(0.0, m2 / n - c.L1_mean * c.L1_mean));
-  c.theta11 = angle_of(B1 - A);        // seed 002, eq. (6)
+  c.theta11 = angle_of(B1 - A);  // seed 002, eq. (6)
   c.theta21 = angle_of(q[0].p() - B1);
   c.length_objective = length_objective(q, A, B1);
   c.length_variance = length_variance(q, A, B1);
@@ -153,7 +154,8 @@ PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesis
       if (is_min) minima.push_back(j * ug + i);
     }
   std::sort(minima.begin(), minima.end(), [&](std::size_t a, std::size_t b) { return F[a] < F[b]; });
-  if (minima.size() > static_cast<std::size_t>(o.polish_starts)) minima.resize(static_cast<std::size_t>(o.polish_starts));
+  if (minima.size() > static_cast<std::size_t>(o.polish_starts))
+    minima.resize(static_cast<std::size_t>(o.polish_starts));
   // 3. Levenberg–Marquardt on the N − 1 residuals of eq. (2) in the 4 unknowns, in mm (well scaled).
   const std::size_t m = q.size() - 1;
   optim::Residuals res = [&q](const std::vector<double>& x, std::vector<double>& r) {
@@ -169,8 +171,7 @@ PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesis
     Vec2 A = Vec2::Zero();
     double f;
     best_fixed_pivot(q, B1, A, f);
-    const optim::Result r =
-        optim::levenberg_marquardt(res, {A.x() * 1e3, A.y() * 1e3, B1.x() * 1e3, B1.y() * 1e3}, m);
+    const optim::Result r = optim::levenberg_marquardt(res, {A.x() * 1e3, A.y() * 1e3, B1.x() * 1e3, B1.y() * 1e3}, m);
     lm_ev += r.evaluations;
     const double Fm4 = r.f * 1e-12;
     if (Fm4 < best) {
@@ -198,7 +199,7 @@ RelativeAngles relative_angles(const std::vector<Pose>& q, const Vec2& A, const 
   const std::size_t n = q.size();
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 Bi = moving_pivot(q, B1, i);
-    ra.theta1.push_back(angle_of(Bi - A));        // seed 002, eq. (6), with B_i
+    ra.theta1.push_back(angle_of(Bi - A));  // seed 002, eq. (6), with B_i
     ra.theta2.push_back(angle_of(q[i].p() - Bi));
   }
   // Wrapped carrier steps, closing back to q1; their sum is the naive winding.
@@ -235,7 +236,8 @@ RelativeAngles relative_angles(const std::vector<Pose>& q, const Vec2& A, const 
   for (std::size_t i = 0; i < n; ++i) ra.psi[i] = -d * (q[i].phi - q[0].phi) + ra.alpha[i];
   ra.psi[n] = kTwoPi;
   // Node ratios, eq. (9): I = dΔθ1/dΔθ2 between consecutive poses.
-  for (std::size_t i = 0; i < n; ++i) ra.node_ratio.push_back((ra.alpha[i + 1] - ra.alpha[i]) / (ra.psi[i + 1] - ra.psi[i]));
+  for (std::size_t i = 0; i < n; ++i)
+    ra.node_ratio.push_back((ra.alpha[i + 1] - ra.alpha[i]) / (ra.psi[i + 1] - ra.psi[i]));
   return ra;
 }
 
@@ -274,8 +276,8 @@ std::vector<Defect> detect_defects(const std::vector<Pose>& q, const ChainSummar
   auto next = [n](std::size_t i) { return static_cast<int>((i + 1) % n); };
   // Order defect: the carrier must advance between consecutive poses.
   if (ra.raw_winding == 0)
-    d.push_back({"winding", -1, -1, 0.0,
-                 "the wrapped carrier steps sum to 0 turns: the carrier angle was forced to one turn"});
+    d.push_back(
+        {"winding", -1, -1, 0.0, "the wrapped carrier steps sum to 0 turns: the carrier angle was forced to one turn"});
   for (std::size_t i = 0; i < n; ++i) {
     const double da = ra.alpha[i + 1] - ra.alpha[i];
     if (da <= 0.0)

@@ -312,8 +312,9 @@ void synthesis_files(const StudySpec& s, const SynthesisRun& r, const DesignFigu
       {"acceleration.svg", &f.acceleration}, {"arm_rotation.svg", &f.arm},           {"flank_load.svg", &f.flank}};
   for (const auto& [name, fig] : svgs) dir.svg(name, fig->svg());
   const std::vector<double> flank(d.tolerance.load.flank.begin(), d.tolerance.load.flank.end());
-  dir.csv("flank_load.csv", Table::from_columns({"alpha_deg", "arm_torque_N_m", "flank"},
-                                                {times(d.trajectory.alpha, kDegPerRad), d.tolerance.load.torque, flank}));
+  dir.csv("flank_load.csv",
+          Table::from_columns({"alpha_deg", "arm_torque_N_m", "flank"},
+                              {times(d.trajectory.alpha, kDegPerRad), d.tolerance.load.torque, flank}));
   dir.csv("residuals.csv", residual_table(r.search, false));
   dir.text("design.toml", design_toml(s, r.search.design, r.search.fourier));
 }

@@ -63,8 +63,8 @@ DesignRun simulate_design(const StudySpec& s, const TrainDesign& d, const std::v
   // gear-train constraints of the verdict (a train whose gears cannot get valid teeth cannot be built).
   const bool cut = s.teeth.check && gears_close(r.gears);
   if (cut) r.teeth = verdict_tooth_checks(r.gears, s.teeth);
-  r.verdict = check_design(
-      {r.metrics, r.gears, r.evaluation, s.build, lowest, search_penalty, ks1, cut ? &r.teeth : nullptr});
+  r.verdict =
+      check_design({r.metrics, r.gears, r.evaluation, s.build, lowest, search_penalty, ks1, cut ? &r.teeth : nullptr});
   return r;
 }
 

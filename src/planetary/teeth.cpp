@@ -207,8 +207,9 @@ DesignTeeth design_teeth(const StudySpec& s) {
   BuildableResult b = evaluate_design(s.poses, s.given->design, s.given->fourier, s.build);
   const TrainGears g = build_gears(b.design, s.gears.split == Split::kLegacyKs1 ? 1.0 : 0.0);
   if (!gears_close(g))
-    throw RuntimeError("the design's gears do not close (gear 2 or the planet does not turn once per carrier turn): no teeth "
-                       "can be cut on them");
+    throw RuntimeError(
+        "the design's gears do not close (gear 2 or the planet does not turn once per carrier turn): no teeth "
+        "can be cut on them");
   TrainTeeth tt = train_teeth(g, s.teeth);
   return {std::move(b), std::move(tt)};
 }
@@ -307,15 +308,16 @@ std::vector<io::Prism> solid_parts(const TrainTeeth& tt, const TrainDesign& d, c
     if (simple)
       parts.push_back(std::move(p));
     else
-      notes.push_back(fmt::format("{} left out of train.step and train.stl: its outline crosses itself "
-                                  "(teeth.{}.outline fails)",
-                                  p.name, p.name));
+      notes.push_back(
+          fmt::format("{} left out of train.step and train.stl: its outline crosses itself "
+                      "(teeth.{}.outline fails)",
+                      p.name, p.name));
   }
   return parts;
 }
 
-void write_teeth_files(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t, io::OutputDir& out,
-                       bool cad, std::vector<std::string>& notes) {
+void write_teeth_files(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t, io::OutputDir& out, bool cad,
+                       std::vector<std::string>& notes) {
   std::vector<P2> body[4], bore[4];
   bodies(tt, d.direction, body, bore);
   // Outlines: CSV per gear and one DXF, one layer per gear, side by side along x.

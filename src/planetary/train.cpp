@@ -155,7 +155,7 @@ Trajectory trajectory_from_gears(const TrainDesign& d, const TrainGears& g, doub
   // its body angle is δ2 scaled to that turn.
   const double s3 = c3.turn > 0.0 ? kTwoPi / c2.turn : 1.0;
   auto rhs = [&](double a, double d2, double d4, double& f2, double& f4) {
-    f2 = r1.value(a) / r2.value(d2);           // rolling, stage 1
+    f2 = r1.value(a) / r2.value(d2);             // rolling, stage 1
     f4 = f2 * r3.value(d2 * s3) / r4.value(d4);  // rolling, stage 2 (over gear 3's own angle)
   };
   Trajectory t;

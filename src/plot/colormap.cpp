@@ -20,8 +20,11 @@ constexpr std::array<std::array<double, 3>, 9> kViridis = {{{0.267, 0.005, 0.329
                                                             {0.478, 0.821, 0.318},
                                                             {0.993, 0.906, 0.144}}};
 // Moreland's cool-warm, 5 points.
-constexpr std::array<std::array<double, 3>, 5> kCoolWarm = {
-    {{0.230, 0.299, 0.754}, {0.552, 0.690, 0.996}, {0.866, 0.866, 0.866}, {0.956, 0.604, 0.486}, {0.706, 0.016, 0.150}}};
+constexpr std::array<std::array<double, 3>, 5> kCoolWarm = {{{0.230, 0.299, 0.754},
+                                                             {0.552, 0.690, 0.996},
+                                                             {0.866, 0.866, 0.866},
+                                                             {0.956, 0.604, 0.486},
+                                                             {0.706, 0.016, 0.150}}};
 
 template <std::size_t N>
 std::string lerp(const std::array<std::array<double, 3>, N>& tab, double t) {

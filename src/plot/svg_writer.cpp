@@ -29,14 +29,42 @@ double ascii_advance(char c) {
   if (c >= '0' && c <= '9') return 0.64;
   switch (c) {
     case ' ': return 0.32;
-    case 'i': case 'j': case 'l': case '.': case ',': case ':': case ';': case '\'': case '!': case '|':
-      return 0.29;
-    case 'I': case 'J': case 'f': case 't': case '(': case ')': case '[': case ']': case '/': case '-':
-    case '{': case '}': case '`': return 0.40;
+    case 'i':
+    case 'j':
+    case 'l':
+    case '.':
+    case ',':
+    case ':':
+    case ';':
+    case '\'':
+    case '!':
+    case '|': return 0.29;
+    case 'I':
+    case 'J':
+    case 'f':
+    case 't':
+    case '(':
+    case ')':
+    case '[':
+    case ']':
+    case '/':
+    case '-':
+    case '{':
+    case '}':
+    case '`': return 0.40;
     case 'r': return 0.42;
-    case 'm': case 'M': case 'W': case '%': case '@': return 0.99;
+    case 'm':
+    case 'M':
+    case 'W':
+    case '%':
+    case '@': return 0.99;
     case 'w': return 0.82;
-    case '+': case '=': case '<': case '>': case '~': case '#': return 0.84;
+    case '+':
+    case '=':
+    case '<':
+    case '>':
+    case '~':
+    case '#': return 0.84;
     default: break;
   }
   if (c >= 'A' && c <= 'Z') return 0.74;

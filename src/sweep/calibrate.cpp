@@ -9,9 +9,9 @@
 #include <toml++/toml.h>
 
 #include "tdk/core/error.hpp"
+#include "tdk/core/units.hpp"
 #include "tdk/doe/catalogue.hpp"
 #include "tdk/doe/desirability.hpp"
-#include "tdk/core/units.hpp"
 
 namespace tdk::sweep {
 
@@ -99,11 +99,16 @@ CalibrationPlan load_calibration(const std::filesystem::path& file, const io::Ov
       fixed.accept(k);
       const toml::table t = toml::parse_file(st.file());
       const toml::node* n = t["set"].as_table()->get(k);
-      if (const auto* d = n->as_floating_point()) c.fixed.emplace_back(k, value_text(d->get(), false));
-      else if (const auto* i = n->as_integer()) c.fixed.emplace_back(k, std::to_string(i->get()));
-      else if (const auto* s = n->as_string()) c.fixed.emplace_back(k, nlohmann::json(s->get()).dump());
-      else if (const auto* b = n->as_boolean()) c.fixed.emplace_back(k, b->get() ? "true" : "false");
-      else fixed.problem(k, "a fixed key takes one number, string or boolean");
+      if (const auto* d = n->as_floating_point())
+        c.fixed.emplace_back(k, value_text(d->get(), false));
+      else if (const auto* i = n->as_integer())
+        c.fixed.emplace_back(k, std::to_string(i->get()));
+      else if (const auto* s = n->as_string())
+        c.fixed.emplace_back(k, nlohmann::json(s->get()).dump());
+      else if (const auto* b = n->as_boolean())
+        c.fixed.emplace_back(k, b->get() ? "true" : "false");
+      else
+        fixed.problem(k, "a fixed key takes one number, string or boolean");
     }
   }
   st.finish();
@@ -135,10 +140,10 @@ Stage run_stage(Plan p, const std::string& name, const std::filesystem::path& ou
   s.runs = expand(p);
   claim_output(out, p, s.runs);
   RunOptions o = opt;
-  o.progress = opt.progress ? ProgressFn([&opt, name](double f, std::string_view m) {
-    opt.report(f, fmt::format("{}: {}", name, m));
-  })
-                            : ProgressFn{};
+  o.progress =
+      opt.progress
+          ? ProgressFn([&opt, name](double f, std::string_view m) { opt.report(f, fmt::format("{}: {}", name, m)); })
+          : ProgressFn{};
   s.summary = run_local(p, s.runs, out, launch, o);
   if (s.summary.summary.status == Status::kCancelled) throw Cancelled();
   s.data = collect(p, s.runs, out);
@@ -203,7 +208,8 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
   // Rows 0..N−1 are the design (std order = row), then the centre runs.
   const Eigen::MatrixXd ys = ys_all.topRows(pb.rows());
   res.centre_response.resize(nt);
-  for (std::size_t k = 0; k < nt; ++k) res.centre_response[k] = ys_all.bottomRows(kCentreRuns).col(static_cast<Eigen::Index>(k)).mean();
+  for (std::size_t k = 0; k < nt; ++k)
+    res.centre_response[k] = ys_all.bottomRows(kCentreRuns).col(static_cast<Eigen::Index>(k)).mean();
   const Eigen::MatrixXd& full = pb.coded;
   std::vector<std::string> pnames;
   for (const auto& f : c.parameters) pnames.push_back(f.name);
@@ -220,9 +226,12 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
   // units of that target's uncertainty; at least the strongest one.
   std::vector<int> order(np);
   for (std::size_t i = 0; i < np; ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return score[static_cast<std::size_t>(a)] > score[static_cast<std::size_t>(b)]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return score[static_cast<std::size_t>(a)] > score[static_cast<std::size_t>(b)];
+  });
   for (int i : order)
-    if (best_p[static_cast<std::size_t>(i)] < c.screen_alpha && static_cast<int>(res.selected.size()) < c.max_parameters)
+    if (best_p[static_cast<std::size_t>(i)] < c.screen_alpha &&
+        static_cast<int>(res.selected.size()) < c.max_parameters)
       res.selected.push_back(i);
   if (res.selected.empty()) res.selected.push_back(order.front());
   std::sort(res.selected.begin(), res.selected.end());
@@ -257,7 +266,8 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
         std::vector<double> a = centre;
         for (std::size_t s = 0; s < ns; ++s) {
           const Factor& f = c.parameters[static_cast<std::size_t>(res.selected[s])];
-          a[static_cast<std::size_t>(res.selected[s])] = std::clamp(path.steps[st].actual(static_cast<Eigen::Index>(s)), f.low, f.high);
+          a[static_cast<std::size_t>(res.selected[s])] =
+              std::clamp(path.steps[st].actual(static_cast<Eigen::Index>(s)), f.low, f.high);
         }
         if (!pts.empty() && pts.back() == a) break;  // pinned at the box's faces: no further step
         pts.push_back(std::move(a));
@@ -285,7 +295,9 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
         best = res.misfit_path[i];
         res.best_step = static_cast<int>(i);
       }
-    if (!std::isfinite(best)) throw RuntimeError(fmt::format("calibration: every run of the descent failed; see {}", (out / "2-ascent").string()));
+    if (!std::isfinite(best))
+      throw RuntimeError(
+          fmt::format("calibration: every run of the descent failed; see {}", (out / "2-ascent").string()));
     centre = pts[static_cast<std::size_t>(res.best_step)];
   }
   res.centre = centre;
@@ -299,8 +311,10 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
     f.low = std::max(lo0, ci - h);
     f.high = std::min(hi0, ci + h);
     if (f.high - f.low < 2 * h) {  // against a face: keep the width, shift inwards
-      if (f.low <= lo0) f.high = lo0 + 2 * h;
-      else f.low = hi0 - 2 * h;
+      if (f.low <= lo0)
+        f.high = lo0 + 2 * h;
+      else
+        f.low = hi0 - 2 * h;
     }
     sf.push_back(f);
   }
@@ -372,7 +386,8 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
   for (std::size_t k = 0; k < nt; ++k) {
     const auto col = yv.col(static_cast<Eigen::Index>(k));
     const double mean = col.size() ? col.mean() : kNaN;
-    const double sd = col.size() > 1 ? std::sqrt((col.array() - mean).square().sum() / static_cast<double>(col.size() - 1)) : 0.0;
+    const double sd =
+        col.size() > 1 ? std::sqrt((col.array() - mean).square().sum() / static_cast<double>(col.size() - 1)) : 0.0;
     res.verified_mean.push_back(mean);
     res.verified_sd.push_back(sd);
     res.within.push_back(std::abs(mean - c.targets[k].value) <= c.targets[k].uncertainty);
@@ -382,7 +397,8 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
   for (const auto& s : res.stages) res.summary.iterations += s.summary.total;
   if (all) {
     res.summary.status = Status::kConverged;
-    res.summary.message = fmt::format("every target reproduced within its uncertainty ({} runs)", res.summary.iterations);
+    res.summary.message =
+        fmt::format("every target reproduced within its uncertainty ({} runs)", res.summary.iterations);
   } else {
     res.summary.status = Status::kNotConverged;
     std::string which;
@@ -393,8 +409,8 @@ CalibrationResult calibrate(const CalibrationPlan& c, const std::filesystem::pat
     res.summary.message = "not reproduced within the uncertainty: " + which;
   }
   if (ver.data.done_rows.size() < static_cast<std::size_t>(c.verify_runs))
-    res.summary.warn(fmt::format("{} of {} verification runs failed", c.verify_runs - static_cast<int>(ver.data.done_rows.size()),
-                                 c.verify_runs));
+    res.summary.warn(fmt::format("{} of {} verification runs failed",
+                                 c.verify_runs - static_cast<int>(ver.data.done_rows.size()), c.verify_runs));
   return res;
 }
 

@@ -194,7 +194,8 @@ Table calibration_screening(const CalibrationPlan& plan, const CalibrationResult
     f.title = fmt::format("Screening: |t| of each parameter's effect on {} (Plackett-Burman)", plan.targets[k].name);
     f.ylabel = "|t|";
     f.bar(cat, val, "|t|");
-    if (a.df > 0) f.hline(doe::t_quantile(1 - plan.screen_alpha / 2, a.df), fmt::format("critical t, α = {:g}", plan.screen_alpha));
+    if (a.df > 0)
+      f.hline(doe::t_quantile(1 - plan.screen_alpha / 2, a.df), fmt::format("critical t, α = {:g}", plan.screen_alpha));
     out.svg("screening_" + plan.targets[k].name + ".svg", f.svg());
     sec.figure(f.svg(), "Pareto chart of the screening effects on " + plan.targets[k].name);
   }
@@ -221,7 +222,6 @@ void calibration_descent(const CalibrationResult& res, report::Section& sec, io:
   fp.line(sx, sj, "J");
   out.svg("descent.svg", fp.svg());
   sec.figure(fp.svg(), fmt::format("Descent path: best at step {}", res.best_step));
-
 }
 
 }  // namespace
@@ -241,7 +241,8 @@ report::StudyResult present_calibration(const CalibrationPlan& plan, const Calib
     par.add_row({plan.parameters[i].name, plan.parameters[i].unit, plan.parameters[i].low, plan.parameters[i].high,
                  std::string(sel ? "yes" : "no (held at its centre: the test does not resolve it)"), res.optimum[i]});
   }
-  Table tg({"target", "unit", "value", "uncertainty", "predicted", "verified_mean", "verified_sd", "error_percent", "within"});
+  Table tg({"target", "unit", "value", "uncertainty", "predicted", "verified_mean", "verified_sd", "error_percent",
+            "within"});
   for (std::size_t k = 0; k < nt; ++k) {
     const auto& t = plan.targets[k];
     tg.add_row({t.name, t.unit, t.value, t.uncertainty, res.predicted[k], res.verified_mean[k], res.verified_sd[k],
@@ -253,26 +254,34 @@ report::StudyResult present_calibration(const CalibrationPlan& plan, const Calib
   r.section.table(tg, "targets: the model's prediction at the optimum and the verification runs");
   for (std::size_t k = 0; k < nt; ++k) {
     const auto& m = res.models[k];
-    r.section.paragraph(fmt::format("{}: {} (R² {:.4f}, adjusted {:.4f})", m.response, m.equation_actual, m.fit.r2, m.fit.adj_r2));
+    r.section.paragraph(
+        fmt::format("{}: {} (R² {:.4f}, adjusted {:.4f})", m.response, m.equation_actual, m.fit.r2, m.fit.adj_r2));
   }
-  r.json = {{"status", tdk::to_string(res.summary.status)}, {"message", res.summary.message}, {"runs", res.summary.iterations},
-            {"wall_s", wall}, {"desirability", res.desirability}, {"best_descent_step", res.best_step},
-            {"misfit_path", res.misfit_path}, {"parameters", par.to_json()}, {"targets", tg.to_json()},
-            {"screening", eff.to_json()}, {"warnings", res.summary.warnings}};
+  r.json = {{"status", tdk::to_string(res.summary.status)},
+            {"message", res.summary.message},
+            {"runs", res.summary.iterations},
+            {"wall_s", wall},
+            {"desirability", res.desirability},
+            {"best_descent_step", res.best_step},
+            {"misfit_path", res.misfit_path},
+            {"parameters", par.to_json()},
+            {"targets", tg.to_json()},
+            {"screening", eff.to_json()},
+            {"warnings", res.summary.warnings}};
   out.json("summary.json", r.json);
   std::string tl;
   for (std::size_t k = 0; k < nt; ++k)
-    tl += fmt::format("  {} {:.4g} ± {:.2g} {} (target {:.4g} ± {:.2g}): {}\n", plan.targets[k].name, res.verified_mean[k],
-                      res.verified_sd[k], plan.targets[k].unit, plan.targets[k].value, plan.targets[k].uncertainty,
-                      res.within[k] ? "within" : "OUTSIDE");
+    tl += fmt::format("  {} {:.4g} ± {:.2g} {} (target {:.4g} ± {:.2g}): {}\n", plan.targets[k].name,
+                      res.verified_mean[k], res.verified_sd[k], plan.targets[k].unit, plan.targets[k].value,
+                      plan.targets[k].uncertainty, res.within[k] ? "within" : "OUTSIDE");
   std::string pl;
-  for (std::size_t i = 0; i < np; ++i) pl += fmt::format("{}{} = {:.4g}", i ? ", " : "", plan.parameters[i].name, res.optimum[i]);
+  for (std::size_t i = 0; i < np; ++i)
+    pl += fmt::format("{}{} = {:.4g}", i ? ", " : "", plan.parameters[i].name, res.optimum[i]);
   r.text = fmt::format("calibration {}: {} ({} runs, {:.0f} s)\n  parameters: {}\n{}", plan.file, res.summary.message,
                        res.summary.iterations, wall, pl, tl);
   r.section.paragraph(r.text);
   r.ok = res.summary.ok();
   return r;
 }
-
 
 }  // namespace tdk::sweep

@@ -184,7 +184,7 @@ report::StudyResult present_job(const ThinStudy& study, const JobResult& result,
   if (full) {
     const auto& tt = r.timing.trips[r.timing.typical_trip];
     gantt = gantt_svg(tt, fmt::format("One cycle (trip {} of {}): {:.2f} s", r.timing.typical_trip + 1,
-                                                r.timing.trips.size(), tt.duration));
+                                      r.timing.trips.size(), tt.duration));
     activities = activity_table(tt);
     inputs = inputs_table(j.study);
     elast = elasticity_table(r);
@@ -371,8 +371,8 @@ report::StudyResult run_sweep(const ThinStudy& study, const JobResult& result, c
                               const RunOptions& opts, io::Sink& o) {
   report::StudyResult out;
   out.section = report::Section("thin_sweep", study.title + ": sensitivities");
-  out.text = fmt::format("base: {:.2f} plants/min, {:.1f} s per tray\n", result.timing.plants_per_min,
-                         result.timing.total);
+  out.text =
+      fmt::format("base: {:.2f} plants/min, {:.1f} s per tray\n", result.timing.plants_per_min, result.timing.total);
   const CurvesPart curves = sweep_curves(study, w, rerun, opts, out);
   DesignPart design;
   if (w.design != "none" && !w.factors.empty()) design = sweep_design(w, rerun, opts, out);

@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "tdk/tray/study.hpp"
 #include "tdk/core/units.hpp"
+#include "tdk/tray/study.hpp"
 
 namespace tdk::thin {
 
@@ -56,7 +56,7 @@ std::vector<int> parse_indices(io::Section s, const std::string& key, int n) {
 }
 
 CellRule parse_rule(io::Section s, const std::string& pattern_key, const std::string& exclude_key,
-                          const tray::Tray* t) {
+                    const tray::Tray* t) {
   CellRule r;
   const std::string p = s.choice(pattern_key, {"all", "every_other_row", "every_other_column", "checkerboard"}, "all");
   r.pattern = p == "every_other_row"      ? Pattern::kEveryOtherRow
@@ -132,8 +132,7 @@ ThinStudy parse_study(io::Study& st, const DriveReader& drive) {
   io::Section ee = root.section("end_effector");
   j.machine.fingers = static_cast<int>(ee.integer("fingers", 2, 1, 64));
   j.plan.fingers = j.machine.fingers;
-  j.plan.axis =
-      ee.choice("axis", {"long", "short"}, "long") == "short" ? FingerAxis::kShort : FingerAxis::kLong;
+  j.plan.axis = ee.choice("axis", {"long", "short"}, "long") == "short" ? FingerAxis::kShort : FingerAxis::kLong;
   j.machine.spacing_start = ee.choice("spacing_start", {"after_rise", "with_rise"}, "after_rise") == "with_rise"
                                 ? SpacingStart::kWithRise
                                 : SpacingStart::kAfterRise;

@@ -1,11 +1,12 @@
-// Finger and needle geometry against a tray cell (seed 001, §2.2; seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)).
+// Finger and needle geometry against a tray cell (seed 001, §2.2; seed 001, eq. (6); seed 001, eq. (7); seed 001, eq.
+// (8); seed 001, eq. (9); seed 001, eq. (10)).
 #include "tdk/tray/needle.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <limits>
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -167,18 +168,18 @@ Audit seed001_needle_audit(const Finger& f, const Tray* t72, const Tray* t128) {
   const double root128 = to_mm(*t128->cell_top - f.root_opening), root72 = to_mm(*t72->cell_top - f.root_opening);
   a.add({"needle.root_margin_128", "d1 margin to the 128-cell top (eq. 6)", "mm", std::nullopt, root128,
          Verdict::kDerived,
-         fmt::format("d1 = {:g} mm against the {:g} mm top: margin {:+.2f} mm ({:+.2f} mm on {})", to_mm(f.root_opening),
-                     to_mm(*t128->cell_top), root128, root72, t72->name),
+         fmt::format("d1 = {:g} mm against the {:g} mm top: margin {:+.2f} mm ({:+.2f} mm on {})",
+                     to_mm(f.root_opening), to_mm(*t128->cell_top), root128, root72, t72->name),
          ""});
   const bool tip_fits = c128.tip_opening < *t128->cell_bottom;
-  a.add({"needle.tip_opening_128", fmt::format("tip opening d2 on {} (bottom {:g} mm)", t128->name,
-                                               to_mm(*t128->cell_bottom)),
-         "mm", std::nullopt, to_mm(c128.tip_opening), tip_fits ? Verdict::kAgrees : Verdict::kDiffers,
-         fmt::format("d2 = d1 − 2h_k tan(α/2) = {:.2f} mm {} the {:g} mm bottom{}", to_mm(c128.tip_opening),
-                     tip_fits ? "<" : "≥", to_mm(*t128->cell_bottom),
-                     tip_fits ? std::string()
-                              : fmt::format(": this tray needs α ≥ {:.2f}°", to_deg(c128.alpha_for_tip))),
-         "compatible with 72- and 128-cell trays"});
+  a.add(
+      {"needle.tip_opening_128",
+       fmt::format("tip opening d2 on {} (bottom {:g} mm)", t128->name, to_mm(*t128->cell_bottom)), "mm", std::nullopt,
+       to_mm(c128.tip_opening), tip_fits ? Verdict::kAgrees : Verdict::kDiffers,
+       fmt::format("d2 = d1 − 2h_k tan(α/2) = {:.2f} mm {} the {:g} mm bottom{}", to_mm(c128.tip_opening),
+                   tip_fits ? "<" : "≥", to_mm(*t128->cell_bottom),
+                   tip_fits ? std::string() : fmt::format(": this tray needs α ≥ {:.2f}°", to_deg(c128.alpha_for_tip))),
+       "compatible with 72- and 128-cell trays"});
 
   // Eq. (8): the entry-angle range at the measured θ.
   const std::string tri = fmt::format("triangle ABC solved; ε = {:g} mm, h_z = h_k", to_mm(f.edge_distance));
@@ -198,17 +199,18 @@ Audit seed001_needle_audit(const Finger& f, const Tray* t72, const Tray* t128) {
          "mm", std::nullopt, to_mm(p72.wall_contact_depth), ok ? Verdict::kAgrees : Verdict::kDiffers,
          fmt::format("{:g}° is {} β's range from the horizontal ({:.2f}–{:.2f}°), {} it from the vertical "
                      "({:.2f}–{:.2f}°) and {} the range to the wall (0–{:.2f}°)",
-                     e, in(bmin, bmax) ? "inside" : "outside", bmin, bmax, in(90.0 - bmax, 90.0 - bmin) ? "inside" : "outside",
-                     90.0 - bmax, 90.0 - bmin, in(0.0, bmax - bmin) ? "inside" : "outside", bmax - bmin),
+                     e, in(bmin, bmax) ? "inside" : "outside", bmin, bmax,
+                     in(90.0 - bmax, 90.0 - bmin) ? "inside" : "outside", 90.0 - bmax, 90.0 - bmin,
+                     in(0.0, bmax - bmin) ? "inside" : "outside", bmax - bmin),
          "entry angle 4° (optimum)"});
 
   // Eq. (9) and (10): the needle length and the spacing window.
   const double cos_a = std::cos(f.included_angle);
   for (const auto& [p, t, id] : {std::tuple{&p72, t72, "72"}, std::tuple{&p128, t128, "128"}})
-    a.add({fmt::format("needle.length_limit_{}", id), fmt::format("needle length bound, {} (eq. 9 as printed)", t->name),
-           "mm", std::nullopt, to_mm(p->length_limit), Verdict::kDerived,
-           fmt::format("l ≤ h_k cos α; the geometric form l ≤ h_k/cos α gives {:.2f} mm", to_mm(*t->depth) / cos_a),
-           ""});
+    a.add(
+        {fmt::format("needle.length_limit_{}", id), fmt::format("needle length bound, {} (eq. 9 as printed)", t->name),
+         "mm", std::nullopt, to_mm(p->length_limit), Verdict::kDerived,
+         fmt::format("l ≤ h_k cos α; the geometric form l ≤ h_k/cos α gives {:.2f} mm", to_mm(*t->depth) / cos_a), ""});
   const double d3 = to_mm(f.needle_spacing);
   for (const auto& [p, t, id] : {std::tuple{&p72, t72, "72"}, std::tuple{&p128, t128, "128"}}) {
     a.add({fmt::format("needle.d3_lo_{}", id),
@@ -222,8 +224,7 @@ Audit seed001_needle_audit(const Finger& f, const Tray* t72, const Tray* t128) {
   const std::size_t fails = c72.checks.failures() + c128.checks.failures();
   a.add({"needle.failures", fmt::format("failed constraints, the finger on {} + {} (eq. 6–10)", t72->name, t128->name),
          "", std::nullopt, static_cast<double>(fails), fails ? Verdict::kDiffers : Verdict::kAgrees,
-         fails ? "not met: " + failed_ids(c72, c128) : std::string("every constraint met"),
-         "meets all requirements"});
+         fails ? "not met: " + failed_ids(c72, c128) : std::string("every constraint met"), "meets all requirements"});
   return a;
 }
 

@@ -43,7 +43,7 @@ std::vector<Tray> parse_user_trays(io::Section root) {
 }
 
 const Tray* resolve_tray(io::Section s, const std::string& key, const std::string& name,
-                               const std::vector<Tray>& user) {
+                         const std::vector<Tray>& user) {
   const Tray* t = find_tray(name, user);
   if (!t) {
     std::string names;
@@ -92,7 +92,8 @@ Finger parse_finger(io::Section s) {
                                       : EntryConvention::kVertical;
   f.needle_spacing = s.quantity("needle_spacing_mm", u::mm, f.needle_spacing, Bounds::positive());
   f.edge_distance = s.quantity("edge_distance_mm", u::mm, f.edge_distance, Bounds::positive());
-  if (s.has("needle_length_mm")) f.needle_length = s.quantity("needle_length_mm", u::mm, std::nullopt, Bounds::positive());
+  if (s.has("needle_length_mm"))
+    f.needle_length = s.quantity("needle_length_mm", u::mm, std::nullopt, Bounds::positive());
   if (s.has("insertion_depth_mm"))
     f.insertion_depth = s.quantity("insertion_depth_mm", u::mm, std::nullopt, Bounds::positive());
   return f;

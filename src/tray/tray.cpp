@@ -26,7 +26,8 @@ double ridge_angle(const Tray& t) {
 
 std::vector<std::string> tray_problems(const Tray& t) {
   std::vector<std::string> p;
-  if (t.rows <= 0 || t.cols <= 0) p.push_back(fmt::format("layout {} × {} needs positive rows and columns", t.rows, t.cols));
+  if (t.rows <= 0 || t.cols <= 0)
+    p.push_back(fmt::format("layout {} × {} needs positive rows and columns", t.rows, t.cols));
   if (t.cells != t.rows * t.cols)
     p.push_back(fmt::format("{} cells do not fill a {} × {} layout ({})", t.cells, t.rows, t.cols, t.rows * t.cols));
   if (!(t.length > 0.0) || !(t.width > 0.0)) p.push_back("footprint must be positive");
@@ -56,8 +57,10 @@ Tray make(std::string name, std::string label, int rows, int cols, double L_mm, 
 
 const std::vector<Tray>& catalogue() {
   static const std::vector<Tray> c = [] {
-    const std::string cn = "Chinese standard footprint 540 × 280 mm (design-equations.md part 3); pitch = footprint/count";
-    const std::string jp = "Japanese MAFF/JA standard 300 × 590 mm (design-equations.md part 3); pitch = footprint/count";
+    const std::string cn =
+        "Chinese standard footprint 540 × 280 mm (design-equations.md part 3); pitch = footprint/count";
+    const std::string jp =
+        "Japanese MAFF/JA standard 300 × 590 mm (design-equations.md part 3); pitch = footprint/count";
     std::vector<Tray> v;
     v.push_back(make("cn50", "50-cell, 540 × 280 mm (China)", 5, 10, 540, 280, cn));
     v.push_back(make("cn72", "72-cell, 540 × 280 mm (China)", 6, 12, 540, 280, cn));

@@ -24,9 +24,9 @@
 #include "tdk/core/error.hpp"
 
 #include "common/cli.hpp"
-#include "tdk/plot/layout_check.hpp"
 #include "tdk/app/capability.hpp"
 #include "tdk/io/atomic_file.hpp"
+#include "tdk/plot/layout_check.hpp"
 
 namespace fs = std::filesystem;
 

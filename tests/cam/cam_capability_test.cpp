@@ -55,8 +55,9 @@ TEST(CamCapability, StaticTorquesAndLegacyOptionsFromTheStudy) {
   r = run_verb("cam", "run", inv_for("seed001_cam.toml", {{"forces.slope_angle", "\"legacy_arcsin\""}}));
   EXPECT_NEAR(r.json["forces"]["gamma_deg"].get<double>(), 38.7, 0.05);
   // Legacy line contact at Table 2's 7.59 m/s² with g = 10 gives 10.73 MPa.
-  r = run_verb("cam", "run",
-               inv_for("seed001_cam.toml", {{"contact.model", "\"legacy_line\""}, {"forces.acceleration_m_per_s2", "7.59"}}));
+  r = run_verb(
+      "cam", "run",
+      inv_for("seed001_cam.toml", {{"contact.model", "\"legacy_line\""}, {"forces.acceleration_m_per_s2", "7.59"}}));
   EXPECT_NEAR(r.json["contact"]["stress_MPa"].get<double>(), 10.73, kHalf2);
   EXPECT_EQ(r.json["contact"]["model"], "legacy_line");
   // legacy_eq5: eq. (5) as printed gives the paper's 5.1° at r_m (the check then passes at r_m).

@@ -20,8 +20,8 @@ using units::to_mm;
 using units::to_rad;
 
 // Printed figures are compared to half a unit of their last printed decimal.
-constexpr double kHalf2 = 0.005;   // two decimals
-constexpr double kHalf4 = 0.00005; // four decimals
+constexpr double kHalf2 = 0.005;    // two decimals
+constexpr double kHalf4 = 0.00005;  // four decimals
 
 TEST(CylindricalCam, SeedGeometryAndEquationOne) {
   const CamGeometry g;  // the seed's cam
@@ -29,7 +29,8 @@ TEST(CylindricalCam, SeedGeometryAndEquationOne) {
   const auto p = profile(g);
   EXPECT_NEAR(to_mm(p.at(kPi).s), 12.50, kHalf2);  // s(10π) of eq. (1)
   // Eq. (1) at an arbitrary x: s = 6.25(1 − cos(x/10)), x in mm at r_m = 10 mm.
-  for (double x_mm : {3.0, 17.0, 40.0, 55.0}) EXPECT_NEAR(to_mm(p.at(x_mm / 10.0).s), 6.25 * (1 - std::cos(x_mm / 10.0)), 1e-12);
+  for (double x_mm : {3.0, 17.0, 40.0, 55.0})
+    EXPECT_NEAR(to_mm(p.at(x_mm / 10.0).s), 6.25 * (1 - std::cos(x_mm / 10.0)), 1e-12);
   // Max slope ds/dx = 0.625.
   EXPECT_NEAR(std::tan(pressure_angle_peaks(g)[0].angle), 0.625, 1e-12);
   EXPECT_EQ(spacing_range(g).first, 0.025);
@@ -176,7 +177,8 @@ TEST(Contact, SeedMaterialsPointAndLegacyLineContact) {
   EXPECT_NEAR(hertz_sphere_on_flat(0.455 * 7.59 + f.N, 0.006, Es).p0 / 1e6, 58.7, 0.05);
   // Acceptance A, legacy line contact: m = 0.455 kg (G/10), b = 5 mm, ρ = 6 mm → 10.73 / 9.04 / 7.47 MPa.
   const double acc[] = {7.59, 5.39, 3.68}, sig[] = {10.73, 9.04, 7.47};
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(line_contact_stress_legacy(0.455 * acc[i], 0.005, 0.006, Es) / 1e6, sig[i], kHalf2);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(line_contact_stress_legacy(0.455 * acc[i], 0.005, 0.006, Es) / 1e6, sig[i], kHalf2);
   // With m = G/9.8 instead: 10.84 / 9.13 / 7.55 (design-equations row 5).
   EXPECT_NEAR(line_contact_stress_legacy(4.55 / 9.8 * 7.59, 0.005, 0.006, Es) / 1e6, 10.84, kHalf2);
 }

@@ -33,7 +33,8 @@ CamGeometry seed_cam() { return CamGeometry{}; }
 double expected_volume(const CamGeometry& g, const BarrelSpec& b, double length) {
   const GrooveCurves cv = groove_curves(g, 20001);
   double arc = 0.0;
-  for (std::size_t k = 1; k < cv.x_mean.size(); ++k) arc += std::hypot(cv.x_mean[k] - cv.x_mean[k - 1], cv.s[k] - cv.s[k - 1]);
+  for (std::size_t k = 1; k < cv.x_mean.size(); ++k)
+    arc += std::hypot(cv.x_mean[k] - cv.x_mean[k - 1], cv.s[k] - cv.s[k - 1]);
   const double ro = outer_radius(g), ri = inner_radius(g), rb = 0.5 * b.bore_diameter;
   const double groove = 0.5 * (ro * ro - ri * ri) * g.groove_width * arc / mean_radius(g);
   return kPi * (ro * ro - rb * rb) * length - g.grooves * groove;
@@ -126,14 +127,14 @@ TEST(CamSolid, GrooveDxfPutsTheTwoDrawingsOnTheirOwnLayersApart) {
     if (k == 8) layer = value;
     // A POLYLINE header's own point is R12's dummy (0, 0, 0); the drawing is in its VERTEX points.
     if (k == 10 && !layer.empty() && entity != "POLYLINE") {
-      auto [it, fresh] = x_range.try_emplace(layer, std::numeric_limits<double>::infinity(),
-                                             -std::numeric_limits<double>::infinity());
+      auto [it, fresh] =
+          x_range.try_emplace(layer, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity());
       it->second.first = std::min(it->second.first, std::stod(value));
       it->second.second = std::max(it->second.second, std::stod(value));
     }
   }
-  for (const char* l : {"DEVELOPED_CENTRELINE", "DEVELOPED_WALLS", "DEVELOPED_EDGE_OUTER", "DEVELOPED_EDGE_INNER",
-                        "CENTRELINE_3D"})
+  for (const char* l :
+       {"DEVELOPED_CENTRELINE", "DEVELOPED_WALLS", "DEVELOPED_EDGE_OUTER", "DEVELOPED_EDGE_INNER", "CENTRELINE_3D"})
     ASSERT_TRUE(x_range.count(l)) << l;
   double developed_max = -1e9;
   for (const char* l : {"DEVELOPED_CENTRELINE", "DEVELOPED_WALLS", "DEVELOPED_EDGE_OUTER", "DEVELOPED_EDGE_INNER"})

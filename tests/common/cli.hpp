@@ -22,7 +22,7 @@ extern "C" char** environ;  // NOLINT: POSIX, for posix_spawn
 namespace tdk::test {
 
 struct CliRun {
-  int rc = -1;          ///< exit status; -1 when it could not start or was killed by a signal
+  int rc = -1;  ///< exit status; -1 when it could not start or was killed by a signal
   std::string out, err;
 };
 
@@ -34,8 +34,10 @@ inline std::vector<std::string> split_args(const std::string& line) {
   char quote = 0;
   for (char c : line) {
     if (quote) {
-      if (c == quote) quote = 0;
-      else cur += c;
+      if (c == quote)
+        quote = 0;
+      else
+        cur += c;
     } else if (c == '\'' || c == '"') {
       quote = c;
       in_word = true;

@@ -26,7 +26,8 @@ TEST(CliRunner, RunsWithoutAShell) {
 }
 
 TEST(DemHeader, HoldsTheKeysAsked) {
-  const std::string t = dem_header({.duration_s = 0.01, .gravity_m_per_s2 = std::array<double, 3>{0, 0, 0}, .steel = false});
+  const std::string t =
+      dem_header({.duration_s = 0.01, .gravity_m_per_s2 = std::array<double, 3>{0, 0, 0}, .steel = false});
   EXPECT_NE(t.find("duration_s = 0.01\n"), std::string::npos);
   EXPECT_NE(t.find("gravity_m_per_s2 = [0, 0, 0]"), std::string::npos);
   EXPECT_EQ(t.find("steel"), std::string::npos);

@@ -20,11 +20,11 @@ struct DemHeader {
   std::array<double, 3> domain_min_mm{-10, -10, -2};
   std::array<double, 3> domain_max_mm{10, 10, 20};
   std::optional<std::array<double, 3>> gravity_m_per_s2 = {};  ///< none: the study's default
-  bool steel = true;           ///< a second material "steel" and the soil–steel pair
-  double restitution = 0.5;    ///< of both pairs
-  std::string soil_pair_keys = {};  ///< more keys of the soil–soil pair ("rolling = \"cdt\"\n")
+  bool steel = true;                                           ///< a second material "steel" and the soil–steel pair
+  double restitution = 0.5;                                    ///< of both pairs
+  std::string soil_pair_keys = {};   ///< more keys of the soil–soil pair ("rolling = \"cdt\"\n")
   std::string steel_pair_keys = {};  ///< more keys of the soil–steel pair
-  std::string dem_keys = {};        ///< more keys of [dem] ("impact_speed_m_per_s = 0.5\n")
+  std::string dem_keys = {};         ///< more keys of [dem] ("impact_speed_m_per_s = 0.5\n")
 };
 
 inline std::string dem_header(const DemHeader& h = {}) {

@@ -82,8 +82,9 @@ TEST(CheckListBrief, NamesEveryFailureWithValueAndBound) {
   c.add(make_check("a.ok", "fine", "mm", 1.0, 0.0, 2.0));
   c.add(make_check("b.high", "too high", "deg", 32.01, -INFINITY, 30.0));
   c.add(make_check("c.inf", "infinite", "MPa", INFINITY, -INFINITY, 60.0));
-  EXPECT_EQ(c.brief(), "1 of 3 requirements met; not met: b.high = 32.01 deg (needs ≤ 30), c.inf = not finite MPa "
-                       "(needs ≤ 60)");
+  EXPECT_EQ(c.brief(),
+            "1 of 3 requirements met; not met: b.high = 32.01 deg (needs ≤ 30), c.inf = not finite MPa "
+            "(needs ≤ 60)");
   CheckList ok;
   ok.add(make_check("a.ok", "fine", "", 1.0, 0.0, 2.0));
   EXPECT_EQ(ok.brief("constraints"), "1 of 1 constraints met");

@@ -62,8 +62,10 @@ void expect_watertight_caps(const Ring& outer, const std::vector<Ring>& holes) {
   for (const auto& [e, n] : edges) {
     const auto back = edges.find({e.second, e.first});
     const int nb = back == edges.end() ? 0 : back->second;
-    if (ring_edges.count(e)) bad += !(n == 1 && nb == 0);
-    else bad += !(n == 1 && nb == 1);
+    if (ring_edges.count(e))
+      bad += !(n == 1 && nb == 0);
+    else
+      bad += !(n == 1 && nb == 1);
   }
   for (const auto& [e, n] : ring_edges) bad += !edges.count(e);
   EXPECT_EQ(bad, 0u);
@@ -117,9 +119,9 @@ TEST(RingsAreSimple, FindsCrossingsTouchesAndFoldsButNotNeighbours) {
   const Ring square{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   EXPECT_TRUE(tdk::rings_are_simple({square}));
   EXPECT_TRUE(tdk::rings_are_simple({square, circle(1, 1, 0.5, 12)}));
-  EXPECT_FALSE(tdk::rings_are_simple({{{0, 0}, {2, 2}, {2, 0}, {0, 2}}}));        // bow tie
-  EXPECT_FALSE(tdk::rings_are_simple({square, circle(2, 1, 0.5, 12)}));           // a hole across the edge
-  EXPECT_FALSE(tdk::rings_are_simple({square, {{1, 1}, {2, 1.5}, {1, 1.5}}}));     // a hole touching it
-  EXPECT_FALSE(tdk::rings_are_simple({{{0, 0}, {2, 0}, {1, 0}, {1, 1}}}));        // folds back on itself
-  EXPECT_FALSE(tdk::rings_are_simple({{{0, 0}, {1, 0}}}));                         // no polygon
+  EXPECT_FALSE(tdk::rings_are_simple({{{0, 0}, {2, 2}, {2, 0}, {0, 2}}}));      // bow tie
+  EXPECT_FALSE(tdk::rings_are_simple({square, circle(2, 1, 0.5, 12)}));         // a hole across the edge
+  EXPECT_FALSE(tdk::rings_are_simple({square, {{1, 1}, {2, 1.5}, {1, 1.5}}}));  // a hole touching it
+  EXPECT_FALSE(tdk::rings_are_simple({{{0, 0}, {2, 0}, {1, 0}, {1, 1}}}));      // folds back on itself
+  EXPECT_FALSE(tdk::rings_are_simple({{{0, 0}, {1, 0}}}));                      // no polygon
 }

@@ -11,20 +11,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
 #include "common/paths.hpp"
 #include "helpers.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/spec.hpp"
 #include "tdk/io/atomic_file.hpp"
-#include "common/cli.hpp"
 
 namespace tdk::dem {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kR = 1e-3;       // sphere radius (m)
-constexpr double kEb = 5e6;       // bond Young's modulus (Pa)
-constexpr double kGb = kEb / 2.6; // bond shear modulus (Pa)
+constexpr double kR = 1e-3;        // sphere radius (m)
+constexpr double kEb = 5e6;        // bond Young's modulus (Pa)
+constexpr double kGb = kEb / 2.6;  // bond shear modulus (Pa)
 
 // One material, no gravity, no walls; the bond material of (0, 0) as given.
 Model bonded_model(const BondMaterial& mat, double dt, double local_damping) {
@@ -156,12 +156,16 @@ Cube cube() {
   Cube c;
   c.m = sc.model(true);
   set_bond_material(c.m.bonded, 1, 0, 0,
-                    BondMaterial{.youngs_modulus = kEb, .shear_modulus = kGb, .tensile_strength = 4e4, .shear_strength = 4e4,
+                    BondMaterial{.youngs_modulus = kEb,
+                                 .shear_modulus = kGb,
+                                 .tensile_strength = 4e4,
+                                 .shear_strength = 4e4,
                                  .damping_ratio = 0.05});
   for (int z = 0; z < 4; ++z)
     for (int y = 0; y < 4; ++y)
       for (int x = 0; x < 4; ++x)
-        c.ps.push_back({{x * 2 * kR, y * 2 * kR, 1.05 * kR + z * 2 * kR}, kR, 0, {0.1, 0, z == 3 ? 2.0 : -0.5}, {0, 0, 20.0}});
+        c.ps.push_back(
+            {{x * 2 * kR, y * 2 * kR, 1.05 * kR + z * 2 * kR}, kR, 0, {0.1, 0, z == 3 ? 2.0 : -0.5}, {0, 0, 20.0}});
   std::vector<Vec3> x;
   std::vector<double> r;
   for (const auto& p : c.ps) {
@@ -176,7 +180,8 @@ bool same_bonds(const State& a, const State& b) {
   if (a.bonds.list.size() != b.bonds.list.size()) return false;
   for (std::size_t k = 0; k < a.bonds.list.size(); ++k) {
     const Bond &p = a.bonds.list[k], &q = b.bonds.list[k];
-    if (!(p.fs == q.fs && p.mt == q.mt && p.mb == q.mb && p.broken == q.broken && p.i == q.i && p.j == q.j)) return false;
+    if (!(p.fs == q.fs && p.mt == q.mt && p.mb == q.mb && p.broken == q.broken && p.i == q.i && p.j == q.j))
+      return false;
   }
   return a.bonds.broken == b.bonds.broken;
 }

@@ -24,7 +24,8 @@ TEST(Bonds, CantileverDeflectsAsBeamTheoryPredicts) {
   const double p_tip = 3.0 * ei * 1e-3 * length / std::pow(length, 3);  // tip deflection ~ 1e-3 L: linear
 
   std::vector<BondBody> body(nb + 1);
-  for (int k = 0; k <= nb; ++k) body[k] = {.x = {k * ell, 0, 0}, .v = {}, .w = {}, .r = r, .m = mass, .inertia = inertia};
+  for (int k = 0; k <= nb; ++k)
+    body[k] = {.x = {k * ell, 0, 0}, .v = {}, .w = {}, .r = r, .m = mass, .inertia = inertia};
   std::vector<Bond> bonds;
   for (int k = 1; k <= nb; ++k) bonds.push_back(make_bond(k, k - 1, body[k], body[k - 1], mat));
 

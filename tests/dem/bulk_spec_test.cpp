@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
+#include "common/dem_study.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/bulk_spec.hpp"
 #include "tdk/io/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/dem_study.hpp"
 
 namespace tdk::dem {
 namespace {
@@ -62,12 +62,14 @@ heap_fit_to = 0.7
 }
 
 TEST(BulkMeasureSpec, NamesTheKeyOfBadInput) {
-  EXPECT_TRUE(mentions(problems_of("[dem.measure]\nregion_min_mm = [0, 0, 0]\n"), "dem.measure.region_max_mm", "give both"));
+  EXPECT_TRUE(
+      mentions(problems_of("[dem.measure]\nregion_min_mm = [0, 0, 0]\n"), "dem.measure.region_max_mm", "give both"));
   EXPECT_TRUE(mentions(problems_of("[dem.measure]\nregion_min_mm = [0, 0, 0]\nregion_max_mm = [1, -1, 1]\n"),
                        "dem.measure.region_max_mm", "must exceed"));
   EXPECT_FALSE(problems_of("[dem.measure]\nheap = \"x\"\n").empty());  // heap_bin_mm missing
-  EXPECT_TRUE(mentions(problems_of("[dem.measure]\nheap = \"x\"\nheap_bin_mm = 1\nheap_fit_from = 0.6\nheap_fit_to = 0.5\n"),
-                       "dem.measure.heap_fit_to", "must exceed"));
+  EXPECT_TRUE(
+      mentions(problems_of("[dem.measure]\nheap = \"x\"\nheap_bin_mm = 1\nheap_fit_from = 0.6\nheap_fit_to = 0.5\n"),
+               "dem.measure.heap_fit_to", "must exceed"));
   EXPECT_TRUE(mentions(problems_of("[dem.measure]\n"), "dem.measure.heap", "asks for nothing"));
   EXPECT_FALSE(problems_of("[dem.measure]\nheap = \"x\"\nheap_bin = 1\n").empty());  // unit missing: unknown key
 }
@@ -77,7 +79,15 @@ TEST(BulkMeasureCli, RunWritesTheSolidFractionOfALatticeAndTheHeapProfile) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   // Simple cubic lattice, r = 1 mm, spacing 2.5 mm, centres at 1 + 2.5 k mm; no gravity, one step.
-  io::write_file_atomic(dir / "s.toml", tdk::test::dem_header({.time_step_s = 1e-6, .duration_s = 1e-6, .record_interval_s = 1e-6, .domain_min_mm = {-5, -5, -5}, .domain_max_mm = {25, 25, 25}, .gravity_m_per_s2 = std::array<double, 3>{0, 0, 0}, .steel = false, .restitution = 0.3}) + R"([[dem.particles]]
+  io::write_file_atomic(dir / "s.toml", tdk::test::dem_header({.time_step_s = 1e-6,
+                                                               .duration_s = 1e-6,
+                                                               .record_interval_s = 1e-6,
+                                                               .domain_min_mm = {-5, -5, -5},
+                                                               .domain_max_mm = {25, 25, 25},
+                                                               .gravity_m_per_s2 = std::array<double, 3>{0, 0, 0},
+                                                               .steel = false,
+                                                               .restitution = 0.3}) +
+                                            R"([[dem.particles]]
 kind = "lattice"
 material = "soil"
 min_mm = [0, 0, 0]
@@ -104,7 +114,8 @@ heap_bin_mm = 2.5
   EXPECT_TRUE(m["repose_angle_deg"].is_null());
   EXPECT_TRUE(m.contains("heap_message"));
   EXPECT_NEAR(m["heap_height_mm"].get<double>(), 19.5, 1e-9);
-  for (const char* f : {"heap_profile.csv", "heap.svg", "summary.json"}) EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  for (const char* f : {"heap_profile.csv", "heap.svg", "summary.json"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   std::filesystem::remove_all(dir);
 }
 

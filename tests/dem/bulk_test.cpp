@@ -71,8 +71,8 @@ TEST(SphereBoxVolume, SumsToTheSphereOverAnyGridOfBoxes) {
 // Lattice points with spacing a: simple cubic (one per cell) or FCC (four per cubic cell).
 std::vector<Vec3> lattice(bool fcc, double a, int n) {
   std::vector<Vec3> x;
-  const std::vector<Vec3> basis = fcc ? std::vector<Vec3>{{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}
-                                      : std::vector<Vec3>{{0, 0, 0}};
+  const std::vector<Vec3> basis =
+      fcc ? std::vector<Vec3>{{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}} : std::vector<Vec3>{{0, 0, 0}};
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       for (int k = 0; k < n; ++k)
@@ -103,20 +103,26 @@ TEST(Coordination, IsSixForSimpleCubicAndTwelveForFcc) {
   const double r = 1e-3;
   // Spacing a hair under touching (overlap 1e-9 r), the way settled soft spheres touch.
   const auto sc = lattice(false, 2 * r * (1 - 1e-9), 8);
-  const Coordination c = coordination(sc, std::vector<double>(sc.size(), r), {2.5 * r, 2.5 * r, 2.5 * r}, {11 * r, 11 * r, 11 * r});
+  const Coordination c =
+      coordination(sc, std::vector<double>(sc.size(), r), {2.5 * r, 2.5 * r, 2.5 * r}, {11 * r, 11 * r, 11 * r});
   EXPECT_EQ(c.particles, 4 * 4 * 4);
   EXPECT_DOUBLE_EQ(c.mean, 6.0);
   EXPECT_EQ(c.rattlers, 0);
   const double a = 2.0 * std::sqrt(2.0) * r * (1 - 1e-9);
   const auto fcc = lattice(true, a, 6);
-  const Coordination f = coordination(fcc, std::vector<double>(fcc.size(), r), {1.9 * a, 1.9 * a, 1.9 * a}, {4.1 * a, 4.1 * a, 4.1 * a});
+  const Coordination f =
+      coordination(fcc, std::vector<double>(fcc.size(), r), {1.9 * a, 1.9 * a, 1.9 * a}, {4.1 * a, 4.1 * a, 4.1 * a});
   EXPECT_GT(f.particles, 30);
   EXPECT_DOUBLE_EQ(f.mean, 12.0);
   // A gap that does not reach the second shell (distance a) changes nothing; a gap that does adds its 6.
   EXPECT_DOUBLE_EQ(coordination(fcc, std::vector<double>(fcc.size(), r), {1.9 * a, 1.9 * a, 1.9 * a},
-                                {4.1 * a, 4.1 * a, 4.1 * a}, 0.1 * r).mean, 12.0);
+                                {4.1 * a, 4.1 * a, 4.1 * a}, 0.1 * r)
+                       .mean,
+                   12.0);
   EXPECT_DOUBLE_EQ(coordination(fcc, std::vector<double>(fcc.size(), r), {1.9 * a, 1.9 * a, 1.9 * a},
-                                {4.1 * a, 4.1 * a, 4.1 * a}, 1.0 * r).mean, 18.0);
+                                {4.1 * a, 4.1 * a, 4.1 * a}, 1.0 * r)
+                       .mean,
+                   18.0);
 }
 
 TEST(Coordination, CountsIsolatedSpheresAsRattlers) {

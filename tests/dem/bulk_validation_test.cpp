@@ -116,8 +116,10 @@ TEST(BulkValidation, FrictionalPouredBedIsInTheRandomLoosePackingRange) {
   const SolidFraction f = interior_fraction(s, p.side, top);
   const Coordination c = coordination(s.x, s.r, {-p.side / 2 + 6e-3, -p.side / 2 + 6e-3, 6e-3},
                                       {p.side / 2 - 6e-3, p.side / 2 - 6e-3, top - 6e-3});
-  std::printf("frictional pour: t = %.3f s, top %.1f mm, phi = %.4f (%ld particles in the box), Z = %.2f (%.2f without rattlers)\n",
-              t, top * 1e3, f.fraction, f.particles, c.mean, c.mean_without_rattlers);
+  std::printf(
+      "frictional pour: t = %.3f s, top %.1f mm, phi = %.4f (%ld particles in the box), Z = %.2f (%.2f without "
+      "rattlers)\n",
+      t, top * 1e3, f.fraction, f.particles, c.mean, c.mean_without_rattlers);
   EXPECT_GE(f.fraction, 0.54);
   EXPECT_LE(f.fraction, 0.60);
   // Isostatic frictional packings have Z -> 4 (Silbert 2010; Song et al. 2008 Z = 4 at RLP);
@@ -167,10 +169,13 @@ TEST(BulkValidation, PeerBedIsInTheRandomLoosePackingRange) {
   }
   // Interior: 5 d from the side walls, 3 d above the floor, 3 d under the surface (z ~ 21 mm).
   const double d = 1.2e-3;
-  const SolidFraction f = solid_fraction(x, r, {-0.02 + 5 * d, -0.02 + 5 * d, 3 * d}, {0.02 - 5 * d, 0.02 - 5 * d, 0.021 - 3 * d});
-  const Coordination c = coordination(x, r, {-0.02 + 5 * d, -0.02 + 5 * d, 3 * d}, {0.02 - 5 * d, 0.02 - 5 * d, 0.021 - 3 * d});
-  std::printf("peer bed: phi = %.4f (%ld spheres reach the box), Z = %.2f (%.2f without rattlers, %ld rattlers of %ld)\n",
-              f.fraction, f.particles, c.mean, c.mean_without_rattlers, c.rattlers, c.particles);
+  const SolidFraction f =
+      solid_fraction(x, r, {-0.02 + 5 * d, -0.02 + 5 * d, 3 * d}, {0.02 - 5 * d, 0.02 - 5 * d, 0.021 - 3 * d});
+  const Coordination c =
+      coordination(x, r, {-0.02 + 5 * d, -0.02 + 5 * d, 3 * d}, {0.02 - 5 * d, 0.02 - 5 * d, 0.021 - 3 * d});
+  std::printf(
+      "peer bed: phi = %.4f (%ld spheres reach the box), Z = %.2f (%.2f without rattlers, %ld rattlers of %ld)\n",
+      f.fraction, f.particles, c.mean, c.mean_without_rattlers, c.rattlers, c.particles);
   EXPECT_GT(f.particles, 5000);
   EXPECT_GE(f.fraction, 0.54);
   EXPECT_LE(f.fraction, 0.60);

@@ -77,7 +77,7 @@ TEST(EngineModels, EepaImpactGivesTheClosedFormPlasticRebound) {
   const double e_back = k2 * ((std::pow(dmax, n + 1) - std::pow(dp, n + 1)) / (n + 1) - std::pow(dp, n) * (dmax - dp));
   const double v1 = std::sqrt(2 * e_back / m_eff);
   const auto [v, d] = collide(m, v0, 20000);  // approach 2000 steps, contact ~7500, then the dent
-  EXPECT_NEAR(v / v1, 1.0, 2e-3);  // ~300 steps per contact with velocity Verlet
+  EXPECT_NEAR(v / v1, 1.0, 2e-3);             // ~300 steps per contact with velocity Verlet
   EXPECT_GT(d, 2 * kR);
 }
 
@@ -97,7 +97,7 @@ TEST(EngineModels, JkrCapturesASlowSphereAndReleasesAFastOne) {
   EXPECT_LT(d_slow, 2 * kR - models::jkr_break_overlap(q));  // still inside the neck's reach
   EXPECT_LT(std::abs(v_slow), 1e-3);
   const auto [v_fast, d_fast] = collide(m, 1.0, 8000);
-  EXPECT_GT(v_fast, 0.0);           // rebounds and separates
+  EXPECT_GT(v_fast, 0.0);                                    // rebounds and separates
   EXPECT_GT(d_fast, 2 * kR - models::jkr_break_overlap(q));  // beyond the snap-off gap
 }
 
@@ -190,10 +190,10 @@ TEST(EngineMeshWalls, MovingMeshLoadBalancesTheParticleAndFollowsItsMotion) {
   Model m = two_body_model(p, 2e-6);
   m.gravity = {0, 0, -9.81};
   const double vz = -0.01;
-  m.meshes = {make_mesh_wall("plate", floor_mesh(0.01),
-                             PrescribedMotion::programme({{1.0, Eigen::Vector3d(0, 0, vz), Eigen::Vector3d::Zero()}},
-                                                         Eigen::Vector3d::Zero()),
-                             0)};
+  m.meshes = {make_mesh_wall(
+      "plate", floor_mesh(0.01),
+      PrescribedMotion::programme({{1.0, Eigen::Vector3d(0, 0, vz), Eigen::Vector3d::Zero()}}, Eigen::Vector3d::Zero()),
+      0)};
   finalize_model(m);
   const double e_star = m.pairs[0].e_star;
   const double delta0 = std::pow(mass() * 9.81 / (4.0 / 3.0 * e_star * std::sqrt(kR)), 2.0 / 3.0);

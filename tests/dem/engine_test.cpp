@@ -24,7 +24,10 @@ std::vector<ParticleInit> lattice(int nx, int ny, int nz, double r, double a, do
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
         ps.push_back({{(i - 0.5 * (nx - 1)) * a + u(rng), (j - 0.5 * (ny - 1)) * a + u(rng), z0 + k * a + u(rng)},
-                      r * (1.0 + 0.1 * ((i + j + k) % 3)), 0, {uv(rng), uv(rng), uv(rng)}, {}});
+                      r * (1.0 + 0.1 * ((i + j + k) % 3)),
+                      0,
+                      {uv(rng), uv(rng), uv(rng)},
+                      {}});
   return ps;
 }
 
@@ -95,50 +98,53 @@ TEST(Engine, GivesBitIdenticalResultsAtOneAndTwoThreads) {
 TEST(Engine, BatchedHertzKernelMatchesThePerContactKernelBitForBit) {
   // With tdk's conventions and with the peer's (Conventions::kLiggghts, its own kernel instance).
   for (const bool peer : {false, true})
-  for (const bool cdt : {true, false}) {
-    test::Scene sc;
-    sc.gravity = {0, 0, -9.81};
-    sc.cdt = cdt;
-    sc.rolling_friction = cdt ? 0.1 : 0.0;
-    sc.dt = 5e-6;
-    Model batched = box(sc, 20e-3);
-    if (peer) {
-      batched.pairs[0].conventions = Conventions::kLiggghts;
-      finalize_model(batched);
-    }
-    ASSERT_EQ(batched.combo, cdt ? (peer ? ModelCombo::kHertzCdtPeer : ModelCombo::kHertzCdt)
-                                 : (peer ? ModelCombo::kHertzNonePeer : ModelCombo::kHertzNone));
-    Model scalar = batched;
-    scalar.combo = ModelCombo::kMixed;
-    State a = settle_scene(batched, 1), b = settle_scene(scalar, 1);
-    advance(batched, a, 100, 1);
-    advance(scalar, b, 100, 1);
-    EXPECT_GT(a.nl.builds, 1);
-    EXPECT_GT(measure(batched, a).particle_contacts, 500);  // about 870: many contacts compared
-    EXPECT_EQ(state_hash(a), state_hash(b)) << (cdt ? "Hertz + CDT" : "Hertz") << (peer ? ", peer's conventions" : "");
-    // Two materials, every third sphere of the second: the pair constants come per contact.
-    Model two = batched;
-    two.materials.push_back(Material{"b", 2000.0, 2e7, 0.25});
-    const PairParams base = batched.pairs[0];
-    two.pairs.assign(4, base);
-    for (int p = 0; p < 2; ++p)
-      for (int q = 0; q < 2; ++q) {
-        PairParams& pp = two.pair(p, q);
-        pp.friction = p == q ? 0.5 : 0.3;
-        pp.e_star = effective_modulus(two.materials[static_cast<std::size_t>(p)], two.materials[static_cast<std::size_t>(q)]);
-        pp.g_star = effective_shear_modulus(two.materials[static_cast<std::size_t>(p)], two.materials[static_cast<std::size_t>(q)]);
+    for (const bool cdt : {true, false}) {
+      test::Scene sc;
+      sc.gravity = {0, 0, -9.81};
+      sc.cdt = cdt;
+      sc.rolling_friction = cdt ? 0.1 : 0.0;
+      sc.dt = 5e-6;
+      Model batched = box(sc, 20e-3);
+      if (peer) {
+        batched.pairs[0].conventions = Conventions::kLiggghts;
+        finalize_model(batched);
       }
-    finalize_model(two);
-    ASSERT_EQ(two.combo, batched.combo);
-    Model two_scalar = two;
-    two_scalar.combo = ModelCombo::kMixed;
-    std::vector<ParticleInit> ps = lattice(16, 16, 9, 1e-3, 2.5e-3, 2e-3, 3, 1.0);
-    for (std::size_t k = 0; k < ps.size(); k += 3) ps[k].material = 1;
-    State c = make_state(two, ps, 1), d = make_state(two_scalar, ps, 1);
-    advance(two, c, 100, 1);
-    advance(two_scalar, d, 100, 1);
-    EXPECT_EQ(state_hash(c), state_hash(d)) << "two materials" << (peer ? ", peer's conventions" : "");
-  }
+      ASSERT_EQ(batched.combo, cdt ? (peer ? ModelCombo::kHertzCdtPeer : ModelCombo::kHertzCdt)
+                                   : (peer ? ModelCombo::kHertzNonePeer : ModelCombo::kHertzNone));
+      Model scalar = batched;
+      scalar.combo = ModelCombo::kMixed;
+      State a = settle_scene(batched, 1), b = settle_scene(scalar, 1);
+      advance(batched, a, 100, 1);
+      advance(scalar, b, 100, 1);
+      EXPECT_GT(a.nl.builds, 1);
+      EXPECT_GT(measure(batched, a).particle_contacts, 500);  // about 870: many contacts compared
+      EXPECT_EQ(state_hash(a), state_hash(b))
+          << (cdt ? "Hertz + CDT" : "Hertz") << (peer ? ", peer's conventions" : "");
+      // Two materials, every third sphere of the second: the pair constants come per contact.
+      Model two = batched;
+      two.materials.push_back(Material{"b", 2000.0, 2e7, 0.25});
+      const PairParams base = batched.pairs[0];
+      two.pairs.assign(4, base);
+      for (int p = 0; p < 2; ++p)
+        for (int q = 0; q < 2; ++q) {
+          PairParams& pp = two.pair(p, q);
+          pp.friction = p == q ? 0.5 : 0.3;
+          pp.e_star =
+              effective_modulus(two.materials[static_cast<std::size_t>(p)], two.materials[static_cast<std::size_t>(q)]);
+          pp.g_star = effective_shear_modulus(two.materials[static_cast<std::size_t>(p)],
+                                              two.materials[static_cast<std::size_t>(q)]);
+        }
+      finalize_model(two);
+      ASSERT_EQ(two.combo, batched.combo);
+      Model two_scalar = two;
+      two_scalar.combo = ModelCombo::kMixed;
+      std::vector<ParticleInit> ps = lattice(16, 16, 9, 1e-3, 2.5e-3, 2e-3, 3, 1.0);
+      for (std::size_t k = 0; k < ps.size(); k += 3) ps[k].material = 1;
+      State c = make_state(two, ps, 1), d = make_state(two_scalar, ps, 1);
+      advance(two, c, 100, 1);
+      advance(two_scalar, d, 100, 1);
+      EXPECT_EQ(state_hash(c), state_hash(d)) << "two materials" << (peer ? ", peer's conventions" : "");
+    }
 }
 
 // On a grid wider than one cell column brick (neighbor.cpp orders cells brick by brick), the

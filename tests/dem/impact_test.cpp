@@ -40,8 +40,10 @@ Impact run_impact(const test::Scene& sc, double r, double v, bool wall) {
   }
   out.duration = static_cast<double>(in_contact) * m.dt;
   // Relative normal speed after separation (particles may have been re-sorted: use ids).
-  if (wall) out.rebound = s.v[0].z;
-  else out.rebound = std::fabs(s.v[0].z - s.v[1].z);
+  if (wall)
+    out.rebound = s.v[0].z;
+  else
+    out.rebound = std::fabs(s.v[0].z - s.v[1].z);
   return out;
 }
 

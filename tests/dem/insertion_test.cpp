@@ -13,7 +13,8 @@ using namespace tdk::dem;
 constexpr double kPi = std::numbers::pi;
 
 namespace {
-void expect_valid(const FillResult& r, const Region& g, const MeshTopology* topo = nullptr, const MeshIndex* idx = nullptr) {
+void expect_valid(const FillResult& r, const Region& g, const MeshTopology* topo = nullptr,
+                  const MeshIndex* idx = nullptr) {
   for (std::size_t a = 0; a < r.particles.size(); ++a) {
     const auto& p = r.particles[a];
     // Lattices place touching spheres: allow rounding (1e-9 relative, the lattice's own slack).

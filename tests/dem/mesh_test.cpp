@@ -109,10 +109,12 @@ TEST(Stl, CorruptFilesGiveAClearErrorNamingTheFile) {
   EXPECT_NE(trunc.find("trunc.stl"), std::string::npos) << trunc;
   EXPECT_NE(trunc.find("announces 12 facets"), std::string::npos) << trunc;
 
-  const std::string four = "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n"
-                           "vertex 0 1 0\nendloop\nendfacet\nendsolid q\n";
+  const std::string four =
+      "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n"
+      "vertex 0 1 0\nendloop\nendfacet\nendsolid q\n";
   EXPECT_NE(message_of([&] { parse_stl(four, "quad.stl"); }).find("more than 3 vertices"), std::string::npos);
-  const std::string open = "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n";
+  const std::string open =
+      "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n";
   EXPECT_NE(message_of([&] { parse_stl(open, "noend.stl"); }).find("without 'endsolid'"), std::string::npos);
   EXPECT_NE(message_of([&] { parse_stl("hello", "tiny.stl"); }).find("too short"), std::string::npos);
   std::string nan = stl_binary(cube(1.0));
@@ -208,7 +210,10 @@ TEST(MeshMotion, TableInterpolatesAndProgrammeRotatesAboutThePivot) {
   EXPECT_NEAR(p.velocity.z(), -0.005, 1e-15);
   EXPECT_NEAR(p.omega.z(), 0.5, 1e-15);
   EXPECT_NEAR(tab.at(9.0).translation.z(), -0.01, 1e-15);  // held after the last row
-  EXPECT_FALSE(PrescribedMotion::table({{1.0, Vector3d::Zero(), 0.0}, {1.0, Vector3d::Zero(), 0.0}}, Vector3d::UnitZ(), Vector3d::Zero()).validate().empty());
+  EXPECT_FALSE(PrescribedMotion::table({{1.0, Vector3d::Zero(), 0.0}, {1.0, Vector3d::Zero(), 0.0}}, Vector3d::UnitZ(),
+                                       Vector3d::Zero())
+                   .validate()
+                   .empty());
 
   // Programme: 1 s at 2 rad/s about z through pivot (0.1, 0, 0) while moving up 0.01 m/s.
   const Vector3d pivot(0.1, 0, 0);

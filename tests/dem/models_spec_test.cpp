@@ -4,18 +4,22 @@
 
 #include <filesystem>
 
+#include "common/dem_study.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/spec.hpp"
 #include "tdk/dem/stl.hpp"
 #include "tdk/io/atomic_file.hpp"
-#include "common/dem_study.hpp"
 
 namespace tdk::dem {
 namespace {
 
 std::string study(const std::string& plate_file) {
-  return tdk::test::dem_header({.soil_pair_keys = "normal = \"eepa\"\nplasticity_ratio = 0.4\nsurface_energy_J_per_m2 = 0.1\nconstant_pull_off_force_N = -1e-6\nrolling = \"epsd\"\nrolling_friction = 0.1\n", .steel_pair_keys = "normal = \"jkr\"\nwork_of_adhesion_J_per_m2 = 0.02\n"}) + R"([[dem.particles]]
+  return tdk::test::dem_header(
+             {.soil_pair_keys = "normal = \"eepa\"\nplasticity_ratio = 0.4\nsurface_energy_J_per_m2 = "
+                                "0.1\nconstant_pull_off_force_N = -1e-6\nrolling = \"epsd\"\nrolling_friction = 0.1\n",
+              .steel_pair_keys = "normal = \"jkr\"\nwork_of_adhesion_J_per_m2 = 0.02\n"}) +
+         R"([[dem.particles]]
 kind = "random"
 material = "soil"
 region = "cylinder"
@@ -29,7 +33,8 @@ count = 120
 
 [[dem.mesh]]
 name = "plate"
-file = ")" + plate_file + R"("
+file = ")" +
+         plate_file + R"("
 material = "steel"
 velocity_mm_per_s = [0, 0, 5]
 )";

@@ -33,8 +33,8 @@ struct ImpactResult {
 };
 // until_separation: the impact ends when delta returns to 0 (else already when the force vanishes
 // while separating, as for a plastic dent).
-ImpactResult normal_impact(double v0, double m_eff, double t_scale,
-                           const std::function<double(double, double)>& fn, bool until_separation = false) {
+ImpactResult normal_impact(double v0, double m_eff, double t_scale, const std::function<double(double, double)>& fn,
+                           bool until_separation = false) {
   const double dt = t_scale / 2e4;
   double d = 0.0, v = v0, t = 0.0;
   ImpactResult r;
@@ -82,7 +82,8 @@ bool wall_step(Sphere& s, const WallLaws& law, Vector3d& xi, double dt, bool* sl
     bool sl = false;
     // The engine's tangential role (contact_forces runs the same function on Vec3).
     Vec3 shear{xi.x(), xi.y(), xi.z()};
-    const Vec3 ftv = m::tangential_force(shear, Vec3{vt.x(), vt.y(), vt.z()}, dt, law.kt, law.ct, law.mu * std::abs(fn), &sl);
+    const Vec3 ftv =
+        m::tangential_force(shear, Vec3{vt.x(), vt.y(), vt.z()}, dt, law.kt, law.ct, law.mu * std::abs(fn), &sl);
     xi = Vector3d(shear.x, shear.y, shear.z);
     const Vector3d ft(ftv.x, ftv.y, ftv.z);
     if (sliding) *sliding = *sliding || sl;
@@ -110,9 +111,9 @@ TEST(LinearSpringDashpot, RestitutionAndDurationAreExact) {
   for (double e : {0.3, 0.6, 0.9, 1.0}) {
     m::LinearParams p{.kn = 1e4, .kt = 0.0, .damping = m::LinearDamping::coefficient(e), .allow_tension = true};
     const double tc = m::linear_contact_time(p, m_eff);
-    const auto r = normal_impact(0.5, m_eff, tc, [&](double d, double dd) {
-      return m::linear_normal(p, d, dd, m_eff).fn;
-    }, /*until_separation=*/true);
+    const auto r = normal_impact(
+        0.5, m_eff, tc, [&](double d, double dd) { return m::linear_normal(p, d, dd, m_eff).fn; },
+        /*until_separation=*/true);
     // The damped oscillator's rebound/approach ratio over a half period is e exactly; 2e4 first-order
     // steps per contact leave ~1e-4 relative error, so 1e-3 is a safe bound.
     EXPECT_NEAR(r.rebound_speed / 0.5, e, 1e-3) << "e=" << e;
@@ -129,7 +130,10 @@ TEST(Jkr, PullOffForceIsThreeHalvesPiWR) {
   double lo = 0.0, hi = jkr_zero_load_radius(p);
   for (int i = 0; i < 200; ++i) {
     const double a1 = lo + (hi - lo) * 0.381966, a2 = lo + (hi - lo) * 0.618034;
-    if (m::jkr_force_of_radius(p, a1) < m::jkr_force_of_radius(p, a2)) hi = a2; else lo = a1;
+    if (m::jkr_force_of_radius(p, a1) < m::jkr_force_of_radius(p, a2))
+      hi = a2;
+    else
+      lo = a1;
   }
   const double fmin = m::jkr_force_of_radius(p, 0.5 * (lo + hi));
   EXPECT_NEAR(-fmin / (1.5 * kPi * p.work_of_adhesion * p.r_eff), 1.0, 1e-9);
@@ -237,13 +241,13 @@ TEST(Eepa, ImpactLeavesThePlasticOverlapAndReboundOfTheModel) {
     const double k2 = p.k2();
     const double dmax = std::pow(0.5 * m_eff * v0 * v0 * (n + 1.0) / p.k1, 1.0 / (n + 1.0));
     const double dp = dmax * std::pow(p.plasticity_ratio, 1.0 / n);
-    const double e_back = k2 * ((std::pow(dmax, n + 1) - std::pow(dp, n + 1)) / (n + 1) - std::pow(dp, n) * (dmax - dp));
+    const double e_back =
+        k2 * ((std::pow(dmax, n + 1) - std::pow(dp, n + 1)) / (n + 1) - std::pow(dp, n) * (dmax - dp));
     const double v1 = std::sqrt(2.0 * e_back / m_eff);
     m::EepaState st;
     const double t_scale = dmax / v0;
-    const auto r = normal_impact(v0, m_eff, t_scale, [&](double d, double dd) {
-      return m::eepa_normal(p, st, d, dd, m_eff).fn;
-    });
+    const auto r =
+        normal_impact(v0, m_eff, t_scale, [&](double d, double dd) { return m::eepa_normal(p, st, d, dd, m_eff).fn; });
     // Tolerance: 2e4 first-order steps per dmax/v0 give ~1e-4; the end is detected within one step.
     EXPECT_NEAR(r.delta_max / dmax, 1.0, 1e-3) << "n=" << n;
     EXPECT_NEAR(r.delta_end / dp, 1.0, 2e-3) << "n=" << n;
@@ -280,10 +284,13 @@ TEST(Eepa, DampingIsDimensionallyConsistentSoRestitutionIgnoresImpactSpeed) {
     const double dmax = std::pow(0.5 * m_eff * v0 * v0 * 2.5 / p.k1, 0.4);
     const double l = std::log(restitution);
     const double c_const = std::sqrt(4.0 * m_eff * p.k1 / (1.0 + kPi * kPi / (l * l)));
-    return normal_impact(v0, m_eff, dmax / v0, [&](double d, double dd) {
-             if (!liggghts_like) return m::eepa_normal(p, st, d, dd, m_eff).fn;
-             return p.k1 * std::pow(d, 1.5) + c_const * dd;
-           }).rebound_speed / v0;
+    return normal_impact(v0, m_eff, dmax / v0,
+                         [&](double d, double dd) {
+                           if (!liggghts_like) return m::eepa_normal(p, st, d, dd, m_eff).fn;
+                           return p.k1 * std::pow(d, 1.5) + c_const * dd;
+                         })
+               .rebound_speed /
+           v0;
   };
   const double e_slow = cor(0.05, false), e_fast = cor(2.0, false);
   EXPECT_NEAR(e_slow / e_fast, 1.0, 2e-3);  // integration error ~1e-4 each
@@ -299,9 +306,16 @@ struct Oblique {
   bool slid;
 };
 Oblique oblique(double vn, double vt, double mu, double e) {
-  Sphere s{.r = 1e-3, .mass = 1e-5, .inertia = 0.4 * 1e-5 * 1e-6,
-           .x = Vector3d(0, 0, 1e-3), .v = Vector3d(vt, 0, -vn), .w = Vector3d::Zero()};
-  m::LinearParams p{.kn = 1e4, .kt = 2.0 / 7.0 * 1e4, .damping = m::LinearDamping::coefficient(e), .tangential_damping_fraction = 0.0};
+  Sphere s{.r = 1e-3,
+           .mass = 1e-5,
+           .inertia = 0.4 * 1e-5 * 1e-6,
+           .x = Vector3d(0, 0, 1e-3),
+           .v = Vector3d(vt, 0, -vn),
+           .w = Vector3d::Zero()};
+  m::LinearParams p{.kn = 1e4,
+                    .kt = 2.0 / 7.0 * 1e4,
+                    .damping = m::LinearDamping::coefficient(e),
+                    .tangential_damping_fraction = 0.0};
   WallLaws law;
   law.normal = [&](double d, double dd) { return m::linear_normal(p, d, dd, s.mass).fn; };
   law.kt = p.kt;
@@ -341,7 +355,7 @@ TEST(ObliqueImpact, SlidingRegimeLosesMuOnePlusETimesVn) {
   const double dv = mu * (vn + r.vn_out);
   EXPECT_NEAR(r.v_t_out, vt - dv, 2e-3 * dv);
   EXPECT_NEAR(r.w_out * 1e-3, 2.5 * dv, 2e-3 * 2.5 * dv);  // friction along -x spins w_y > 0
-  EXPECT_GT(r.vt_cp_out, 0.0);  // still slipping forward at separation
+  EXPECT_GT(r.vt_cp_out, 0.0);                             // still slipping forward at separation
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -351,8 +365,12 @@ TEST(EpsdRolling, RollingSphereDeceleratesAtFiveSeventhsMuRG) {
   // a = (5/7) mu_r g for a solid sphere, so it stops after v0^2 / (2 a).
   const double r = 1e-3, rho = 2500.0, mass = rho * 4.0 / 3.0 * kPi * r * r * r, g = 9.81;
   const double v0 = 0.05, mu_r = 0.1;
-  Sphere s{.r = r, .mass = mass, .inertia = 0.4 * mass * r * r, .x = Vector3d::Zero(),
-           .v = Vector3d(v0, 0, 0), .w = Vector3d(0, v0 / r, 0)};
+  Sphere s{.r = r,
+           .mass = mass,
+           .inertia = 0.4 * mass * r * r,
+           .x = Vector3d::Zero(),
+           .v = Vector3d(v0, 0, 0),
+           .w = Vector3d(0, v0 / r, 0)};
   m::LinearParams lp{.kn = 1e4, .kt = 2.0 / 7.0 * 1e4, .damping = m::LinearDamping::coefficient(0.3)};
   s.x.z() = r - mass * g / lp.kn;  // start at the static overlap
   const m::EpsdParams rp{.mu_r = mu_r, .eta_r = 0.3};
@@ -365,9 +383,7 @@ TEST(EpsdRolling, RollingSphereDeceleratesAtFiveSeventhsMuRG) {
   law.kt = lp.kt;
   law.ct = m::linear_tangential_damping(lp, mass);
   law.mu = 0.5;
-  law.rolling = [&](const Vector3d& wr, double fn, double dt) {
-    return m::epsd_torque(rp, mk, wr, dt, kr, ir, fn, r);
-  };
+  law.rolling = [&](const Vector3d& wr, double fn, double dt) { return m::epsd_torque(rp, mk, wr, dt, kr, ir, fn, r); };
   const double dt = 2e-6;
   const double a = 5.0 / 7.0 * mu_r * g;
   double t = 0.0, x0 = s.x.x();

@@ -10,18 +10,28 @@
 
 #include <fmt/format.h>
 
+#include "common/dem_study.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/engine.hpp"
 #include "tdk/dem/run.hpp"
 #include "tdk/dem/spec.hpp"
 #include "tdk/io/study.hpp"
-#include "common/dem_study.hpp"
 
 namespace tdk::dem {
 namespace {
 
 // 36 spheres dropped on a floor; 400 steps of 10 us, a record every 50 steps, a checkpoint every 100.
-const std::string kStudy = tdk::test::dem_header({.time_step_s = 1e-5, .duration_s = 0.004, .record_interval_s = 0.0005, .domain_min_mm = {-8, -8, 0}, .domain_max_mm = {8, 8, 30}, .steel = false, .restitution = 0.3, .soil_pair_keys = "rolling = \"cdt\"\nrolling_friction = 0.1\n", .dem_keys = "output_interval_s = 0.002\ncheckpoint_every_steps = 100\n"}) + R"([[dem.particles]]
+const std::string kStudy =
+    tdk::test::dem_header({.time_step_s = 1e-5,
+                           .duration_s = 0.004,
+                           .record_interval_s = 0.0005,
+                           .domain_min_mm = {-8, -8, 0},
+                           .domain_max_mm = {8, 8, 30},
+                           .steel = false,
+                           .restitution = 0.3,
+                           .soil_pair_keys = "rolling = \"cdt\"\nrolling_friction = 0.1\n",
+                           .dem_keys = "output_interval_s = 0.002\ncheckpoint_every_steps = 100\n"}) +
+    R"([[dem.particles]]
 kind = "lattice"
 material = "soil"
 min_mm = [-4, -4, 0.5]

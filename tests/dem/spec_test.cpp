@@ -9,16 +9,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
+#include "common/dem_study.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/spec.hpp"
 #include "tdk/io/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/dem_study.hpp"
 
 namespace tdk::dem {
 namespace {
 
-const std::string kStudy = tdk::test::dem_header({.time_step_s = 1e-5, .duration_s = 0.01, .domain_min_mm = {-10, -10, 0}, .domain_max_mm = {10, 10, 40}, .restitution = 0.3, .soil_pair_keys = "rolling = \"cdt\"\nrolling_friction = 0.1\n", .dem_keys = "impact_speed_m_per_s = 0.5\n"}) + R"([[dem.particles]]
+const std::string kStudy = tdk::test::dem_header({.time_step_s = 1e-5,
+                                                  .duration_s = 0.01,
+                                                  .domain_min_mm = {-10, -10, 0},
+                                                  .domain_max_mm = {10, 10, 40},
+                                                  .restitution = 0.3,
+                                                  .soil_pair_keys = "rolling = \"cdt\"\nrolling_friction = 0.1\n",
+                                                  .dem_keys = "impact_speed_m_per_s = 0.5\n"}) +
+                           R"([[dem.particles]]
 kind = "lattice"
 material = "soil"
 min_mm = [-8, -8, 2]
@@ -73,7 +80,8 @@ TEST(DemSpec, RefusesAnUnknownMaterialPair) {
 
 TEST(DemSpec, RefusesATimeStepAboveTheRayleighTime) {
   // T_R of a 1 mm soil sphere is 9.5e-5 s.
-  EXPECT_TRUE(mentions(problems_of(kStudy, {{"dem.time_step_s", "2e-4"}}), "dem.time_step_s", "exceeds the Rayleigh time"));
+  EXPECT_TRUE(
+      mentions(problems_of(kStudy, {{"dem.time_step_s", "2e-4"}}), "dem.time_step_s", "exceeds the Rayleigh time"));
   EXPECT_TRUE(problems_of(kStudy, {{"dem.time_step_s", "2e-4"}, {"dem.allow_large_time_step", "true"}}).empty());
 }
 
@@ -98,7 +106,8 @@ TEST(DemCli, BadStudyExitsTwoAndWritesNothing) {
   std::filesystem::create_directories(dir);
   io::write_file_atomic(dir / "bad.toml", kStudy);
   const auto out = dir / "out";
-  const auto r = run_tdk({"dem", "run", (dir / "bad.toml").string(), "--set", "dem.time_step_s=1e-3", "-q", "-o", out.string()});
+  const auto r =
+      run_tdk({"dem", "run", (dir / "bad.toml").string(), "--set", "dem.time_step_s=1e-3", "-q", "-o", out.string()});
   EXPECT_EQ(r.rc, 2);
   EXPECT_FALSE(std::filesystem::exists(out));
   std::filesystem::remove_all(dir);
@@ -110,8 +119,8 @@ TEST(DemCli, RunWritesFramesSeriesAndCheckpoint) {
   std::filesystem::create_directories(dir);
   io::write_file_atomic(dir / "s.toml", kStudy);
   const auto out = dir / "out";
-  const auto r = run_tdk({"dem", "run", (dir / "s.toml").string(), "--set", "dem.output_interval_s=0.005", "-q", "--json",
-                          "-o", out.string()});
+  const auto r = run_tdk({"dem", "run", (dir / "s.toml").string(), "--set", "dem.output_interval_s=0.005", "-q",
+                          "--json", "-o", out.string()});
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["steps"], 1000);

@@ -11,6 +11,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "common/cli.hpp"
+#include "common/dem_study.hpp"
 #include "common/paths.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/dem/engine.hpp"
@@ -19,8 +21,6 @@
 #include "tdk/dem/spec.hpp"
 #include "tdk/dem/stl.hpp"
 #include "tdk/io/atomic_file.hpp"
-#include "common/cli.hpp"
-#include "common/dem_study.hpp"
 
 namespace tdk::dem {
 namespace {
@@ -28,9 +28,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 const std::filesystem::path kTmp = std::filesystem::temp_directory_path();
 
-std::string head() {
-  return tdk::test::dem_header();
-}
+std::string head() { return tdk::test::dem_header(); }
 
 const char* kLattice = R"(
 [[dem.particles]]
@@ -78,7 +76,8 @@ TEST(WallsSpec, ProgrammesAndTimeTablesMoveMeshesAndPlanes) {
   const std::string text = head() + kLattice + R"(
 [[dem.mesh]]
 name = "table_inline"
-file = ")" + plate.string() + R"("
+file = ")" + plate.string() +
+                           R"("
 material = "steel"
 offset_mm = [-9, -9, 12]
 pivot_mm = [0, 0, 2]
@@ -91,7 +90,8 @@ angle_deg = [0, 30, 30]
 
 [[dem.mesh]]
 name = "needle_csv"
-file = ")" + plate.string() + R"("
+file = ")" + plate.string() +
+                           R"("
 material = "steel"
 offset_mm = [5, -9, 12]
 motion_table_file = "tdk_walls_spec_needle.csv"
@@ -99,7 +99,8 @@ rotation_axis = [0, 1, 0]
 
 [[dem.mesh]]
 name = "old_keys"
-file = ")" + plate.string() + R"("
+file = ")" + plate.string() +
+                           R"("
 material = "steel"
 offset_mm = [-4, 5, 12]
 velocity_mm_per_s = [0, 0, 5]
@@ -140,7 +141,7 @@ motion_stop_s = 0.5
   EXPECT_NEAR(pa.translation.x(), 2e-3, 1e-15);
   EXPECT_NEAR(pa.translation.z(), -1e-3, 1e-15);
   EXPECT_NEAR(std::atan2(pa.rotation(0, 2), pa.rotation(0, 0)), kPi / 12, 1e-12);
-  EXPECT_NEAR(pa.velocity.x(), 0.04, 1e-12);      // 4 mm in 0.1 s
+  EXPECT_NEAR(pa.velocity.x(), 0.04, 1e-12);       // 4 mm in 0.1 s
   EXPECT_NEAR(pa.omega.y(), kPi / 6 / 0.1, 1e-9);  // 30 degrees in 0.1 s
   // CSV in ms with no y column: held at 10 mm down during the pause, back by 250 ms.
   const Pose pb = d.model.meshes[1].motion.at(0.12);
@@ -180,12 +181,14 @@ TEST(WallsSpec, BadMotionKeysAreNamed) {
   const std::string mesh = R"(
 [[dem.mesh]]
 name = "m"
-file = ")" + plate.string() + R"("
+file = ")" + plate.string() +
+                           R"("
 material = "steel"
 )";
   // Both the old keys and a table.
-  EXPECT_TRUE(mentions(problems_of(head() + kLattice + mesh + "velocity_mm_per_s = [0, 0, 5]\n[dem.mesh.motion_table]\nt_s = [0, 1]\n"),
-                       "velocity_mm_per_s", "not both"));
+  EXPECT_TRUE(mentions(
+      problems_of(head() + kLattice + mesh + "velocity_mm_per_s = [0, 0, 5]\n[dem.mesh.motion_table]\nt_s = [0, 1]\n"),
+      "velocity_mm_per_s", "not both"));
   // Times that do not increase, columns of the wrong length.
   EXPECT_TRUE(mentions(problems_of(head() + kLattice + mesh + "[dem.mesh.motion_table]\nt_s = [0, 0.2, 0.1]\n"),
                        "motion_table", "must increase"));
@@ -205,8 +208,9 @@ point_mm = [0, 0, 0]
 normal = [0, 0, 1]
 material = "steel"
 )";
-  EXPECT_TRUE(mentions(problems_of(head() + kLattice + wall + "velocity_m_per_s = [0, 0, 1]\n[[dem.wall.segment]]\nduration_s = 1\n"),
-                       "velocity_m_per_s", "not both"));
+  EXPECT_TRUE(mentions(
+      problems_of(head() + kLattice + wall + "velocity_m_per_s = [0, 0, 1]\n[[dem.wall.segment]]\nduration_s = 1\n"),
+      "velocity_m_per_s", "not both"));
   EXPECT_TRUE(mentions(problems_of(head() + kLattice + wall + "[[dem.wall.segment]]\nvelocity_mm_per_s = [0, 0, 1]\n"),
                        "duration_s", ""));
   std::filesystem::remove(plate);
@@ -220,7 +224,8 @@ TEST(WallsSpec, ClosedMeshRegionFillsInsideWithoutOverlap) {
 kind = "random"
 material = "soil"
 region = "mesh"
-mesh_file = ")" + cube.string() + R"("
+mesh_file = ")" + cube.string() +
+                           R"("
 offset_mm = [-4, -4, 0]
 radius_mm = 0.6
 count = 120
@@ -267,7 +272,8 @@ TEST(WallsSpec, AMeshWithHolesWhereAClosedOneIsNeededIsNamed) {
 kind = "random"
 material = "soil"
 region = "mesh"
-mesh_file = ")" + open.string() + R"("
+mesh_file = ")" + open.string() +
+                           R"("
 radius_mm = 0.6
 count = 10
 )";
@@ -308,8 +314,8 @@ offset_mm = [-2, -2, 12]
 velocity_mm_per_s = [0, 0, 5]
 )");
   const auto out = dir / "out";
-  const auto run = tdk::test::run_tdk({"dem", "run", (dir / "s.toml").string(), "--set", "dem.duration_s=0.002", "--set",
-                                       "dem.output_interval_s=0.001", "-q", "-o", out.string()});
+  const auto run = tdk::test::run_tdk({"dem", "run", (dir / "s.toml").string(), "--set", "dem.duration_s=0.002",
+                                       "--set", "dem.output_interval_s=0.001", "-q", "-o", out.string()});
   ASSERT_EQ(run.rc, 0) << run.err;
   const std::string pvd = io::read_file(out / "mesh0_plate.pvd");
   EXPECT_NE(pvd.find("mesh0_plate_000002.vtp"), std::string::npos) << pvd;

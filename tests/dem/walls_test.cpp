@@ -61,7 +61,8 @@ std::vector<ParticleInit> resting_layer(int side, double spacing) {
   for (int i = 0; i < side; ++i)
     for (int j = 0; j < side; ++j) {
       ParticleInit p;
-      p.x = {(i - 0.5 * (side - 1)) * spacing, (j - 0.5 * (side - 1)) * spacing, kR * (0.999 + 0.0002 * ((i * 7 + j * 3) % 5))};
+      p.x = {(i - 0.5 * (side - 1)) * spacing, (j - 0.5 * (side - 1)) * spacing,
+             kR * (0.999 + 0.0002 * ((i * 7 + j * 3) % 5))};
       p.v = {0.01 * ((i + 2 * j) % 3 - 1), 0.005 * ((2 * i + j) % 3 - 1), 0};
       p.w = {0, 0, 20.0 * ((i + j) % 2)};
       p.radius = kR;
@@ -172,8 +173,8 @@ TEST(MeshBroadPhase, GivesTheStateOfASearchAtEveryStepAndRebuildsRarely) {
                                                          Eigen::Vector3d::Zero()),
                              0)};
   std::vector<ParticleInit> ps = resting_layer(17, 2.0 * kR);  // side by side, edges at +-17 mm
-  for (auto& q : ps) q.v = q.w = Vec3{};  // at rest: the blade is what moves
-  const long n = 4000;  // 1.6 mm: 1.2 mm to the first row, then 0.4 mm into it
+  for (auto& q : ps) q.v = q.w = Vec3{};                       // at rest: the blade is what moves
+  const long n = 4000;                                         // 1.6 mm: 1.2 mm to the first row, then 0.4 mm into it
   State a = make_state(m, ps), b = make_state(m, ps), c = make_state(m, ps);
   double blade_max = 0.0;
   for (long k = 0; k < n; ++k) {
@@ -285,8 +286,9 @@ TEST(MeshJkr, NeckToAMeshTriangleReleasesAtTheSameSeparationAndForceAsOffAPlane)
 
 TEST(TurningPlane, PoseCarriesThePointAndTurnsTheNormal) {
   PlaneWall w{"lid", {0.01, 0, 0.02}, {0, 0, -1}, 0, {}};
-  w.motion.prescribed = PrescribedMotion::table({{0.0, Eigen::Vector3d::Zero(), 0.0}, {1.0, Eigen::Vector3d(0, 0, -0.01), kPi / 2}},
-                                         Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 0.02));
+  w.motion.prescribed =
+      PrescribedMotion::table({{0.0, Eigen::Vector3d::Zero(), 0.0}, {1.0, Eigen::Vector3d(0, 0, -0.01), kPi / 2}},
+                              Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 0.02));
   const PlaneNow p = plane_at(w, 0.5);  // 5 mm down, turned 45 degrees about y through (0, 0, 20) mm
   const double c = std::cos(kPi / 4), s = std::sin(kPi / 4);
   EXPECT_NEAR(p.normal.x, -s, 1e-15);  // R_y(45) (0, 0, -1) = (-sin, 0, -cos)
@@ -351,7 +353,8 @@ TEST(TurningPlane, TorqueOnAWallIsAboutItsPivot) {
   Model m = one_material(p, 2e-6);
   const Eigen::Vector3d pivot(-2e-3, 1e-3, 0);
   m.walls = {PlaneWall{"floor", {0, 0, 0}, {0, 0, 1}, 0, {}}};
-  m.walls[0].motion.prescribed = PrescribedMotion::table({{0.0, Eigen::Vector3d::Zero(), 0.0}}, Eigen::Vector3d::UnitZ(), pivot);
+  m.walls[0].motion.prescribed =
+      PrescribedMotion::table({{0.0, Eigen::Vector3d::Zero(), 0.0}}, Eigen::Vector3d::UnitZ(), pivot);
   const double e_star = m.pairs[0].e_star;
   const double delta0 = std::pow(mass() * 9.81 / (4.0 / 3.0 * e_star * std::sqrt(kR)), 2.0 / 3.0);
   std::vector<ParticleInit> ps(1);
@@ -366,9 +369,9 @@ TEST(TurningPlane, TorqueOnAWallIsAboutItsPivot) {
   EXPECT_NEAR(s.wall_torque[0].x, 0.0, 1e-3 * w * 5e-3);
   // A mesh floor with the same pivot reports the same torque.
   Model mm = one_material(p, 2e-6);
-  mm.meshes = {make_mesh_wall("floor", floor_mesh(0.01),
-                              PrescribedMotion::table({{0.0, Eigen::Vector3d::Zero(), 0.0}}, Eigen::Vector3d::UnitZ(), pivot),
-                              0)};
+  mm.meshes = {make_mesh_wall(
+      "floor", floor_mesh(0.01),
+      PrescribedMotion::table({{0.0, Eigen::Vector3d::Zero(), 0.0}}, Eigen::Vector3d::UnitZ(), pivot), 0)};
   State t = make_state(mm, ps);
   ASSERT_TRUE(advance(mm, t, 10000));
   EXPECT_NEAR(t.mesh_walls.torque[0].y / ((3e-3 - pivot.x()) * w), 1.0, 1e-3);

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <map>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -42,13 +42,14 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, Seed003JsonHasTheIssuesKeys) {
-  const auto r = tdk("doe analyze " + (test::examples() / "seed003_bbd.toml").string() + " --json -q -o " +
-                     (dir / "o").string());
+  const auto r =
+      tdk("doe analyze " + (test::examples() / "seed003_bbd.toml").string() + " --json -q -o " + (dir / "o").string());
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& y1 = j.at("responses").at(0);
   EXPECT_EQ(y1.at("name"), "Y1_percent");
-  for (const char* k : {"term", "estimate", "std_error", "t", "p"}) EXPECT_TRUE(y1.at("coefficients").at(1).contains(k)) << k;
+  for (const char* k : {"term", "estimate", "std_error", "t", "p"})
+    EXPECT_TRUE(y1.at("coefficients").at(1).contains(k)) << k;
   std::vector<std::string> sources;
   for (const auto& a : y1.at("anova")) {
     for (const char* k : {"source", "ss", "df", "ms", "f", "p"}) EXPECT_TRUE(a.contains(k)) << k;
@@ -97,14 +98,18 @@ TEST_F(Cli, Seed001RangeJsonAndAudit) {
 }
 
 TEST_F(Cli, PlanWritesARunSheet) {
-  const auto r = tdk("doe plan --design box_behnken --factors A,B,C --low '[5,45,80]' --high '[25,55,140]' --json -q "
-                     "--seed 7 -o " + (dir / "p").string());
+  const auto r =
+      tdk("doe plan --design box_behnken --factors A,B,C --low '[5,45,80]' --high '[25,55,140]' --json -q "
+          "--seed 7 -o " +
+          (dir / "p").string());
   ASSERT_EQ(r.rc, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("runs"), 15);
   EXPECT_TRUE(fs::exists(dir / "p" / "run_sheet.csv"));
-  const auto again = tdk("doe plan --design box_behnken --factors A,B,C --low '[5,45,80]' --high '[25,55,140]' --json "
-                         "-q --seed 7 --out " + (dir / "p2").string());
+  const auto again =
+      tdk("doe plan --design box_behnken --factors A,B,C --low '[5,45,80]' --high '[25,55,140]' --json "
+          "-q --seed 7 --out " +
+          (dir / "p2").string());
   EXPECT_EQ(slurp(dir / "p" / "run_sheet.csv"), slurp(dir / "p2" / "run_sheet.csv"));  // same seed, same bytes
   EXPECT_EQ(tdk("doe plan --design L7 --factors A -q -o " + (dir / "p3").string()).rc, 2);
   EXPECT_FALSE(fs::exists(dir / "p3"));
@@ -114,14 +119,18 @@ TEST_F(Cli, PlanWritesARunSheet) {
 // actual columns with low/high, and identical when the coded columns are analysed instead).
 TEST_F(Cli, PlannedRunSheetRoundTrips) {
   ASSERT_EQ(tdk("doe plan --design box_behnken --factors A,B,C --units mm,mm,deg --low '[5,45,80]' --high "
-                "'[25,55,140]' --responses y --centre_points 4 -q --seed 5 -o " + (dir / "p").string()).rc, 0);
+                "'[25,55,140]' --responses y --centre_points 4 -q --seed 5 -o " +
+                (dir / "p").string())
+                .rc,
+            0);
   const auto sheet = io::read_csv(dir / "p" / "run_sheet.csv");
   ASSERT_EQ(sheet.row_count(), 16u);
   std::string csv;
   for (std::size_t c = 0; c < sheet.header.size(); ++c) csv += (c ? "," : "") + sheet.header[c];
   csv += "\n";
   for (std::size_t i = 0; i < sheet.row_count(); ++i) {
-    const double a = std::stod(std::string(sheet.cell(i, 2))), b = std::stod(std::string(sheet.cell(i, 3))), c = std::stod(std::string(sheet.cell(i, 4)));
+    const double a = std::stod(std::string(sheet.cell(i, 2))), b = std::stod(std::string(sheet.cell(i, 3))),
+                 c = std::stod(std::string(sheet.cell(i, 4)));
     // y = 10 + 2A − B + 0.5AB − 1.5A² + 0.3C, plus a small fixed disturbance so the residual is not zero.
     const double e = 0.01 * (static_cast<double>((std::stoi(std::string(sheet.cell(i, 1))) * 7) % 5) - 2.0);
     const double y = 10 + 2 * a - b + 0.5 * a * b - 1.5 * a * a + 0.3 * c + e;
@@ -129,17 +138,19 @@ TEST_F(Cli, PlannedRunSheetRoundTrips) {
     csv += fmt::format("{}\n", y);
   }
   write("filled.csv", csv);
-  write("a.toml", "data = \"filled.csv\"\nfactors = [\"A_mm\", \"B_mm\", \"C_deg\"]\nnames = [\"A\", \"B\", \"C\"]\n"
-                  "low = [5, 45, 80]\nhigh = [25, 55, 140]\nresponses = [\"y\"]\ndesign = \"box_behnken\"\n");
-  write("c.toml", "data = \"filled.csv\"\nfactors = [\"A_coded\", \"B_coded\", \"C_coded\"]\nnames = [\"A\", \"B\", "
-                  "\"C\"]\ncoded = true\nresponses = [\"y\"]\n");
+  write("a.toml",
+        "data = \"filled.csv\"\nfactors = [\"A_mm\", \"B_mm\", \"C_deg\"]\nnames = [\"A\", \"B\", \"C\"]\n"
+        "low = [5, 45, 80]\nhigh = [25, 55, 140]\nresponses = [\"y\"]\ndesign = \"box_behnken\"\n");
+  write("c.toml",
+        "data = \"filled.csv\"\nfactors = [\"A_coded\", \"B_coded\", \"C_coded\"]\nnames = [\"A\", \"B\", "
+        "\"C\"]\ncoded = true\nresponses = [\"y\"]\n");
   const auto ra = tdk("doe analyze " + (dir / "a.toml").string() + " --json -q -o " + (dir / "oa").string());
   const auto rc = tdk("doe analyze " + (dir / "c.toml").string() + " --json -q -o " + (dir / "oc").string());
   ASSERT_EQ(ra.rc, 0) << ra.err;
   ASSERT_EQ(rc.rc, 0) << rc.err;
   const auto ja = nlohmann::json::parse(ra.out), jc = nlohmann::json::parse(rc.out);
-  const std::map<std::string, double> truth = {{"Intercept", 10}, {"A", 2}, {"B", -1}, {"C", 0.3}, {"A*B", 0.5},
-                                               {"A*C", 0}, {"B*C", 0}, {"A^2", -1.5}, {"B^2", 0}, {"C^2", 0}};
+  const std::map<std::string, double> truth = {{"Intercept", 10}, {"A", 2},   {"B", -1},     {"C", 0.3}, {"A*B", 0.5},
+                                               {"A*C", 0},        {"B*C", 0}, {"A^2", -1.5}, {"B^2", 0}, {"C^2", 0}};
   for (const auto& c : ja.at("responses").at(0).at("coefficients")) {
     // The disturbance is at most 0.02: every coefficient within 0.03 of the truth.
     EXPECT_NEAR(c.at("estimate").get<double>(), truth.at(c.at("term")), 0.03) << c.at("term");
@@ -155,8 +166,10 @@ class CliBadInput : public Cli {
  protected:
   CliRun analyze(const std::string& csv, const std::string& extra = "") {
     write("data.csv", csv);
-    write("study.toml", "data = \"data.csv\"\nfactors = [\"A\", \"B\"]\nresponses = [\"y\"]\ncoded = true\nmodel = "
-                        "\"linear\"\n" + extra);
+    write("study.toml",
+          "data = \"data.csv\"\nfactors = [\"A\", \"B\"]\nresponses = [\"y\"]\ncoded = true\nmodel = "
+          "\"linear\"\n" +
+              extra);
     return tdk("doe analyze " + (dir / "study.toml").string() + " -o " + (dir / "out").string());
   }
   const std::string good = "A,B,y\n-1,-1,1\n1,-1,2\n-1,1,3\n1,1,5\n0,0,3\n";

@@ -43,9 +43,9 @@ void expect_rows(const Design& d, const std::vector<std::string>& rows) {
 }
 
 TEST(OrthogonalArray, EveryArrayIsBalancedAndOrthogonal) {
-  const std::map<std::string, std::pair<int, int>> shape = {{"L4", {4, 3}},   {"L8", {8, 7}},    {"L9", {9, 4}},
+  const std::map<std::string, std::pair<int, int>> shape = {{"L4", {4, 3}},    {"L8", {8, 7}},    {"L9", {9, 4}},
                                                             {"L12", {12, 11}}, {"L16", {16, 15}}, {"L16_4", {16, 5}},
-                                                            {"L18", {18, 8}}, {"L25", {25, 6}},  {"L27", {27, 13}}};
+                                                            {"L18", {18, 8}},  {"L25", {25, 6}},  {"L27", {27, 13}}};
   for (const auto& n : orthogonal_array_names()) {
     const Design d = orthogonal_array(n);
     EXPECT_EQ(d.rows(), shape.at(n).first) << n;
@@ -58,8 +58,8 @@ TEST(OrthogonalArray, EveryArrayIsBalancedAndOrthogonal) {
 // The standard Taguchi layouts (Taguchi's and Minitab's catalogues). L9 is seed 001's Table 6.
 TEST(OrthogonalArray, StandardTaguchiLayouts) {
   expect_rows(orthogonal_array("L4"), {"111", "122", "212", "221"});
-  expect_rows(orthogonal_array("L8"), {"1111111", "1112222", "1221122", "1222211", "2121212", "2122121", "2211221",
-                                       "2212112"});
+  expect_rows(orthogonal_array("L8"),
+              {"1111111", "1112222", "1221122", "1222211", "2121212", "2122121", "2211221", "2212112"});
   expect_rows(orthogonal_array("L9"), {"1111", "1222", "1333", "2123", "2231", "2312", "3132", "3213", "3321"});
   expect_rows(orthogonal_array("L16_4"), {"11111", "12222", "13333", "14444", "21234", "22143", "23412", "24321",
                                           "31342", "32431", "33124", "34213", "41423", "42314", "43241", "44132"});
@@ -150,8 +150,8 @@ TEST(BoxBehnken, RunCountsAndLevels) {
 // 7-factor designs are rotatable: Σx_i⁴ = 3 Σx_i²x_j² (Box & Behnken 1960).
 TEST(BoxBehnken, TextbookRunsAndRotatability) {
   const Design d3 = box_behnken(3, 3);
-  const double t3[12][3] = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}, {1, 1, 0}, {-1, 0, -1}, {1, 0, -1},
-                            {-1, 0, 1},  {1, 0, 1},  {0, -1, -1}, {0, 1, -1}, {0, -1, 1}, {0, 1, 1}};
+  const double t3[12][3] = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0},  {1, 1, 0},  {-1, 0, -1}, {1, 0, -1},
+                            {-1, 0, 1},  {1, 0, 1},  {0, -1, -1}, {0, 1, -1}, {0, -1, 1},  {0, 1, 1}};
   for (int r = 0; r < 12; ++r)
     for (int c = 0; c < 3; ++c) EXPECT_EQ(d3.coded(r, c), t3[r][c]) << r;
   for (int k : {4, 7}) {
@@ -195,7 +195,7 @@ TEST(CentralComposite, RotatableAlphaAndTypes) {
   EXPECT_EQ(f.levels[0], 3);
   EXPECT_EQ(f.coded.cwiseAbs().maxCoeff(), 1.0);
   const Design i = central_composite(3, CcdType::kInscribed, 0, 6);
-  EXPECT_NEAR(i.coded.cwiseAbs().maxCoeff(), 1.0, 1e-15);             // axial points at the limits
+  EXPECT_NEAR(i.coded.cwiseAbs().maxCoeff(), 1.0, 1e-15);                  // axial points at the limits
   EXPECT_NEAR(std::fabs(i.coded(0, 0)), 1.0 / 1.6817928305074290, 1e-15);  // factorial at ±1/alpha
   const Design g = central_composite(2, CcdType::kCircumscribed, 1.5, 3);
   EXPECT_EQ(g.alpha, 1.5);

@@ -37,7 +37,8 @@ class Seed003Optimum : public ::testing::Test {
     const Eigen::MatrixXd x = test::columns(c, {"X1", "X2", "X3"});
     y1 = test::columns(c, {"Y1_percent"}).col(0);
     y2 = test::columns(c, {"Y2_percent"}).col(0);
-    const RegressionSpec s{{"X1", "X2", "X3"}, ModelOrder::kQuadratic, SsType::kPartial, 0.05, {15, 50, 110}, {10, 5, 30}};
+    const RegressionSpec s{{"X1", "X2", "X3"}, ModelOrder::kQuadratic, SsType::kPartial, 0.05, {15, 50, 110},
+                           {10, 5, 30}};
     r1 = analyze_regression(x, y1, s, "Y1");
     r2 = analyze_regression(x, y2, s, "Y2");
   }

@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/paths.hpp"
 #include "common/cli.hpp"
+#include "common/paths.hpp"
 
 namespace {
 
@@ -44,9 +44,9 @@ TEST(FeedCli, LimitsOfThePaperDesignFailAndExit3) {
 }
 
 TEST(FeedCli, InsideTheRecomputedWindowsLimitsPass) {
-  const CliRun r = cli("feed check " + kStudy + " -q --conveyor_speed_mm_per_s 90 --interval_s 8.5 -o " +
-                        fresh("check").string(),
-                    "check");
+  const CliRun r =
+      cli("feed check " + kStudy + " -q --conveyor_speed_mm_per_s 90 --interval_s 8.5 -o " + fresh("check").string(),
+          "check");
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
 }
 
@@ -90,7 +90,8 @@ TEST(FeedCli, MoreBlocksThanFitIsExit2ForTheSimulationAndAFailedLimit) {
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.err.find("device.blocks_per_row"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(o));
-  const CliRun l = cli("feed limits " + kStudy + " -q --blocks_per_row 9 --json -o " + fresh("many_l").string(), "many_l");
+  const CliRun l =
+      cli("feed limits " + kStudy + " -q --blocks_per_row 9 --json -o " + fresh("many_l").string(), "many_l");
   EXPECT_EQ(l.rc, 3);
   const auto j = nlohmann::json::parse(l.out);
   bool seen = false;
@@ -113,18 +114,17 @@ TEST(FeedCli, SimulateIsTheSameAtOneAndTwoThreads) {
 
 TEST(FeedCli, TimingWritesTheDiagram) {
   const fs::path o = fresh("timing");
-  const CliRun r = cli("feed timing " + kStudy + " -q --interval_s 8 --conveyor_speed_mm_per_s 100 -o " + o.string(), "timing");
+  const CliRun r =
+      cli("feed timing " + kStudy + " -q --interval_s 8 --conveyor_speed_mm_per_s 100 -o " + o.string(), "timing");
   EXPECT_EQ(r.rc, 0) << r.out << r.err;
   EXPECT_TRUE(fs::exists(o / "timing_diagram.svg"));
   EXPECT_TRUE(fs::exists(o / "timing_events.csv"));
 }
 
-
 TEST(FeedCli, AFlagInMetresPerSecondSquaredReplacesTheStudysMillimetreKey) {
   // The study sets lateral_acceleration_mm_per_s2 = 40; the documented flag of the other unit wins.
-  const CliRun r = cli("feed limits " + kStudy + " -q --json --lateral_acceleration_m_per_s2 40 -o " +
-                           fresh("accel").string(),
-                       "accel");
+  const CliRun r = cli(
+      "feed limits " + kStudy + " -q --json --lateral_acceleration_m_per_s2 40 -o " + fresh("accel").string(), "accel");
   EXPECT_EQ(r.rc, 3) << r.err;  // 40 m/s² tips every row at d = 0: the d limit fails
   EXPECT_EQ(r.err.find("unknown"), std::string::npos) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -146,7 +146,8 @@ TEST(FeedCli, AnInvalidPushLawIsExit2ForTheLimits) {
 }
 
 TEST(FeedCli, TheAuditReasonFollowsTheSlotLength) {
-  const CliRun r = cli("feed audit " + kStudy + " -q --set device.slot_upper_mm=10 -o " + fresh("slot").string(), "slot");
+  const CliRun r =
+      cli("feed audit " + kStudy + " -q --set device.slot_upper_mm=10 -o " + fresh("slot").string(), "slot");
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out.find("25 mm passes both"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("10 mm passes the paper's bound but not the computed one"), std::string::npos) << r.out;
@@ -155,8 +156,8 @@ TEST(FeedCli, TheAuditReasonFollowsTheSlotLength) {
 TEST(FeedCli, OneSigtermStopsALongSimulationWithinASecondWithExit130) {
   const fs::path dir = fresh("sigterm");
   // 100000 loads take several seconds uninterrupted; the signal comes after 0.5 s.
-  std::vector<std::string> args = {TDK_CLI_PATH, "feed",         "simulate", kStudy, "-q", "--replicates",
-                                   "100000",     "-o", (dir / "o").string()};
+  std::vector<std::string> args = {TDK_CLI_PATH, "feed", "simulate",          kStudy, "-q", "--replicates",
+                                   "100000",     "-o",   (dir / "o").string()};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -212,8 +213,8 @@ TEST(FeedCli, SweepOverABoxBehnkenDesignFitsQuadraticModels) {
   EXPECT_TRUE(fs::exists(o / "model_Y1_percent.csv"));
 
   // `tdk doe analyze` on the file the sweep wrote fits the model the sweep compared with the paper.
-  const CliRun d = cli("doe analyze " + (o / "sweep_doe.toml").string() + " -q --json -o " + fresh("bbd_doe").string(),
-                       "bbd_doe");
+  const CliRun d =
+      cli("doe analyze " + (o / "sweep_doe.toml").string() + " -q --json -o " + fresh("bbd_doe").string(), "bbd_doe");
   ASSERT_EQ(d.rc, 0) << d.err;
   const auto dj = nlohmann::json::parse(d.out);
   double sweep_x1 = NAN, doe_x1 = NAN;

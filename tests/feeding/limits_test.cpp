@@ -39,13 +39,14 @@ TEST(FeedLimits, AcceptanceFiguresThatMatchThePaper) {
   EXPECT_NEAR(computed(r, "longitudinal.rod_height_min_mm"), 40.00, kPrint2);
   EXPECT_NEAR(computed(r, "longitudinal.rod_height_max_mm"), 56.57, kPrint2);
   EXPECT_NEAR(computed(r, "longitudinal.conveyor_blocks_max"), 12.25, kPrint2);
-  for (const char* id : {"lateral.blocks_per_row_max", "lateral.partition_spacing_max_mm", "linkage.slot_lower_min_mm",
-                         "linkage.slot_upper_max_mm", "longitudinal.rod_height_max_mm",
-                         "longitudinal.conveyor_blocks_max"})
+  for (const char* id :
+       {"lateral.blocks_per_row_max", "lateral.partition_spacing_max_mm", "linkage.slot_lower_min_mm",
+        "linkage.slot_upper_max_mm", "longitudinal.rod_height_max_mm", "longitudinal.conveyor_blocks_max"})
     EXPECT_EQ(r.audit.find(id)->verdict, Verdict::kAgrees) << id;
   // n' = 12 is the largest whole number of blocks: the check passes at 12 and fails at 13.
   EXPECT_TRUE(r.checks.find("longitudinal.conveyor_blocks")->pass);
-  EXPECT_FALSE(evaluate_limits(builtin({{"device.conveyor_blocks", "13"}})).checks.find("longitudinal.conveyor_blocks")->pass);
+  EXPECT_FALSE(
+      evaluate_limits(builtin({{"device.conveyor_blocks", "13"}})).checks.find("longitudinal.conveyor_blocks")->pass);
 }
 
 TEST(FeedLimits, AcceptanceFiguresWhereThePaperIsFlagged) {
@@ -94,8 +95,8 @@ TEST(FeedLimits, IndependentClosedForms) {
   EXPECT_NEAR(conveyor_blocks_yield_max(0.085, 0.754, 92.24, a30, g), 97.0, 0.5);
   // eq. (1) tips at d = 0 above 6.90 m/s² (notes).
   EXPECT_NEAR(tip_acceleration_at_zero_height(0.085, 0.04, 0.587, a30, g), 6.90, kPrint2);
-  EXPECT_NEAR(tip_height_max(0.085, 0.04, 0.587, tip_acceleration_at_zero_height(0.085, 0.04, 0.587, a30, g), a30, g), 0.0,
-              1e-12);
+  EXPECT_NEAR(tip_height_max(0.085, 0.04, 0.587, tip_acceleration_at_zero_height(0.085, 0.04, 0.587, a30, g), a30, g),
+              0.0, 1e-12);
   // The printed eq. (2) at a = 0.04 m/s² has a negative denominator: no bound.
   EXPECT_TRUE(std::isinf(tip_height_max_printed(8, 0.085, 0.04, 0.587, 0.04, a30, g)));
   // feed_time inverts feed_distance on both branches.
@@ -125,8 +126,8 @@ TEST(FeedLimits, DesignPointOfThePaperFailsItsOwnTimingWindows) {
 TEST(FeedLimits, PaperVariantsAreNamedOptions) {
   const LimitsResult r = evaluate_limits(builtin({{"paper.slot_cos45", "true"}}));
   EXPECT_NEAR(r.checks.find("linkage.slot_upper_mm")->lower, 6.36, kPrint2);
-  const LimitsResult p = evaluate_limits(
-      builtin({{"paper.eq2_as_printed", "true"}, {"device.lateral_acceleration_mm_per_s2", "40000"}}));
+  const LimitsResult p =
+      evaluate_limits(builtin({{"paper.eq2_as_printed", "true"}, {"device.lateral_acceleration_mm_per_s2", "40000"}}));
   EXPECT_NEAR(p.checks.find("lateral.frame_bottom_height_mm")->upper, 44.65, kPrint2);
 }
 
@@ -157,7 +158,6 @@ TEST(FeedStudy, AccelerationUnitMustBeNamed) {
   ok.finish();
   EXPECT_DOUBLE_EQ(s.device.lateral_acceleration, 40.0);
 }
-
 
 TEST(FeedStudy, AFlagOfOneUnitReplacesTheStudysKeyOfTheOther) {
   // The study gives lateral_acceleration_mm_per_s2; the command line sets the m/s² key.
@@ -191,7 +191,7 @@ TEST(FeedStudy, AnUnknownPushLawIsAnInputErrorForEveryVerb) {
 TEST(FeedStudy, ValidateForSimulationNamesKeyValueAndBound) {
   FeedSpec s;
   s.device.tilt = units::to_rad(40.0);  // above arctan 0.754 = 37.02°
-  s.device.blocks_per_row = 9;        // 9 × 42.5 mm > 340 mm
+  s.device.blocks_per_row = 9;          // 9 × 42.5 mm > 340 mm
   const auto p = validate_for_simulation(s);
   ASSERT_EQ(p.size(), 2u);
   EXPECT_EQ(p[0].key, "device.tilt_deg");
@@ -232,7 +232,8 @@ TEST(FeedPush, TheBlockTipsWhereThePushMomentExceedsTheWeightsNormalMoment) {
   // At 40°, tan α > μ1: the side plate holds G(sin α − μ1 cos α) and its friction adds to R.
   const double steep = units::to_rad(40.0);
   const PushBalance s = push_balance(m, mu, 0.0, steep, g);
-  EXPECT_NEAR(s.resistance, mu * m * g * std::cos(steep) + mu * m * g * (std::sin(steep) - mu * std::cos(steep)), 1e-15);
+  EXPECT_NEAR(s.resistance, mu * m * g * std::cos(steep) + mu * m * g * (std::sin(steep) - mu * std::cos(steep)),
+              1e-15);
 }
 
 }  // namespace

@@ -128,7 +128,8 @@ TEST(FeedSimulation, SameSeedSameCountsAtAnyThreadCount) {
   // A different seed gives different blocks.
   RunOptions other = one;
   other.seed = 54321;
-  EXPECT_NE(simulate(s, timing(8.0), other).total.fate[static_cast<int>(Fate::kJam)], a.total.fate[static_cast<int>(Fate::kJam)]);
+  EXPECT_NE(simulate(s, timing(8.0), other).total.fate[static_cast<int>(Fate::kJam)],
+            a.total.fate[static_cast<int>(Fate::kJam)]);
 }
 
 TEST(FeedSimulation, BlocksFollowTheStudyDistributions) {
@@ -154,13 +155,12 @@ TEST(FeedSimulation, BlocksFollowTheStudyDistributions) {
   EXPECT_NEAR(sd / mean, b.mass_cv, 0.003);
 }
 
-
 // ---- The frame bottom height d (the paper's factor X1): the partition's push on each block ----
 
 long fate(const SimResult& r, Fate f) { return r.total.fate[static_cast<int>(f)]; }
 
 TEST(FeedFrameHeight, APartitionAboveEveryBlockMissesItAndNothingIsPicked) {
-  FeedSpec s;  // the study's spread: edges 39.0 ... 42.5 mm
+  FeedSpec s;                             // the study's spread: edges 39.0 ... 42.5 mm
   s.device.frame_bottom_height = 0.0430;  // the partition's band starts above the largest block
   s.sim.replicates = 3;
   const SimResult r = simulate(s, timing(8.0), RunOptions{});
@@ -171,8 +171,8 @@ TEST(FeedFrameHeight, APartitionAboveEveryBlockMissesItAndNothingIsPicked) {
 TEST(FeedFrameHeight, AboveTheTippingHeightOfIdenticalBlocksEveryBlockTips) {
   FeedSpec s = identical_blocks();
   const CycleTiming ct = timing(8.0);
-  const double d_tip = push_tip_height(s.block.mass, s.block.edge, s.block.mu_tray, ct.peak_accel, s.device.tilt,
-                                       s.device.gravity);
+  const double d_tip =
+      push_tip_height(s.block.mass, s.block.edge, s.block.mu_tray, ct.peak_accel, s.device.tilt, s.device.gravity);
   s.device.frame_bottom_height = d_tip + 1e-4;  // 0.1 mm above: the push tips every block
   const SimResult r = simulate(s, ct, RunOptions{});
   EXPECT_EQ(fate(r, Fate::kTipLateral), r.total.blocks);
@@ -261,7 +261,8 @@ TEST(FeedSimulation, ACancelRequestStopsTheRunAndMarksIt) {
   w.low = {45.0};
   w.high = {55.0};
   w.coded = {{-1.0}, {1.0}};
-  const SweepResult sw = run_sweep(w, [&](std::size_t) { return s; }, opt);
+  const SweepResult sw = run_sweep(
+      w, [&](std::size_t) { return s; }, opt);
   EXPECT_EQ(sw.summary.status, Status::kCancelled);
   EXPECT_TRUE(sw.runs.empty());
 }

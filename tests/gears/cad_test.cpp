@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "tdk/core/error.hpp"
 #include "tdk/gears/generation.hpp"
 #include "tdk/gears/mesh.hpp"
-#include "tdk/core/error.hpp"
 #include "tdk/io/step.hpp"
 
 using namespace tdk;
@@ -103,7 +103,8 @@ TEST(GearSolids, ALongPlateWithRoundEndsReadsBackValidWithItsArea) {
     p.outer.push_back({h * std::cos(a), h * std::sin(a)});
   }
   io::Loop hole;
-  for (int k = 0; k < 48; ++k) hole.push_back({rp * std::cos(2 * std::numbers::pi * k / 48), rp * std::sin(2 * std::numbers::pi * k / 48)});
+  for (int k = 0; k < 48; ++k)
+    hole.push_back({rp * std::cos(2 * std::numbers::pi * k / 48), rp * std::sin(2 * std::numbers::pi * k / 48)});
   p.holes.push_back(hole);
   p.thickness = 0.005;
   std::vector<gears::P2> o, b;

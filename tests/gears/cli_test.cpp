@@ -51,7 +51,8 @@ TEST(GearCli, CadWritesADxfEzdxfAuditsCleanAndSolidsThatReadBack) {
         "print(len(a.errors), sorted(layers), [len(v) for k, v in sorted(layers.items())], all(all(v) for v in "
         "layers.values()))\n";
     std::ofstream(out / "audit.py") << py;
-    const CliRun a = run_program("/usr/bin/python3", {(out / "audit.py").string(), (out / "gear_outlines.dxf").string()});
+    const CliRun a =
+        run_program("/usr/bin/python3", {(out / "audit.py").string(), (out / "gear_outlines.dxf").string()});
     ASSERT_EQ(a.rc, 0) << a.out << a.err;
     // Zero audit errors; four gear layers; per layer the outline and the bore loop, both closed.
     EXPECT_EQ(a.out, "0 ['GEAR2', 'GEAR3', 'PLANET4', 'SUN1'] [2, 2, 2, 2] True\n");

@@ -45,8 +45,8 @@ TEST(NoncircularGears, ConstantRatioGivesCircles) {
   }
   EXPECT_NEAR(p.driven.turn, std::numbers::pi, 1e-14);  // the driven gear turns half as far
   const auto cut = cutting_check(p.driver, 0.002, 20.0 * std::numbers::pi / 180.0);
-  EXPECT_EQ(cut.teeth, 30);                            // 2π·30 mm / (π·2 mm)
+  EXPECT_EQ(cut.teeth, 30);  // 2π·30 mm / (π·2 mm)
   EXPECT_NEAR(cut.perimeter_error, 0.0, 1e-12);
-  EXPECT_FALSE(cut.undercut);                          // ρ = 30 mm > 2·17.1/2 = 17.1 mm
+  EXPECT_FALSE(cut.undercut);  // ρ = 30 mm > 2·17.1/2 = 17.1 mm
   EXPECT_TRUE(cut.concave_ranges.empty());
 }

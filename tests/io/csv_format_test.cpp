@@ -34,8 +34,7 @@ TEST(CsvFormat, InfinityIsAnEmptyCellWithAStatusColumn) {
   t.add_row({std::string("width"), -inf});
   const std::string s = csv(t);
   EXPECT_EQ(s.find("inf"), std::string::npos) << s;
-  EXPECT_EQ(s,
-            "requirement,upper,upper status\npicking angle,30,\ndepth,,unbounded above\nwidth,,unbounded below\n");
+  EXPECT_EQ(s, "requirement,upper,upper status\npicking angle,30,\ndepth,,unbounded above\nwidth,,unbounded below\n");
   // A column without infinities gets no status column.
   Table u({"a"});
   u.add_row({1.0});

@@ -10,18 +10,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/io/atomic_file.hpp"
-#include "common/cli.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using tdk::io::DxfWriter;
 
-bool have_ezdxf() {
-  return tdk::test::run_program("/usr/bin/python3", {"-c", "import ezdxf"}).rc == 0;
-}
+bool have_ezdxf() { return tdk::test::run_program("/usr/bin/python3", {"-c", "import ezdxf"}).rc == 0; }
 
 fs::path temp_dir(const std::string& name) {
   fs::path d = fs::temp_directory_path() / fs::path("tdk_io_" + name + "_" + std::to_string(::getpid()));

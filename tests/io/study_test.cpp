@@ -127,13 +127,13 @@ TEST(StudyHostile, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_EQ(p.line, 2);
   EXPECT_NE(p.message.find("nest"), std::string::npos);
   for (const std::string& text : {"[" + dotted(65) + "]\n", "x = " + std::string(65, '[') + std::string(65, ']') + "\n",
-                                 "[" + dotted(40) + "]\n" + dotted(30) + " = 1\n",
-                                 "x = " + std::string(40, '[') + "{ " + dotted(30) + " = 1 }" + std::string(40, ']')})
+                                  "[" + dotted(40) + "]\n" + dotted(30) + " = 1\n",
+                                  "x = " + std::string(40, '[') + "{ " + dotted(30) + " = 1 }" + std::string(40, ']')})
     EXPECT_THROW(Study::parse(text, "d.toml"), InputError) << text.substr(0, 60);
   // At the limit, and with brackets, dots and braces inside strings and comments, it parses.
   EXPECT_NO_THROW(Study::parse(dotted(Study::kMaxDepth) + " = 1\n", "ok.toml"));
-  EXPECT_NO_THROW(Study::parse("a = \"" + std::string(500, '[') + "\"\nb = '''\n" + dotted(300) +
-                                   "\n'''\n# " + std::string(300, '{') + "\nc = [1.5, 2.5] # [[[\n",
+  EXPECT_NO_THROW(Study::parse("a = \"" + std::string(500, '[') + "\"\nb = '''\n" + dotted(300) + "\n'''\n# " +
+                                   std::string(300, '{') + "\nc = [1.5, 2.5] # [[[\n",
                                "strings.toml"));
 }
 
@@ -211,9 +211,14 @@ TEST(StudyHostile, SetAddressesArrayOfTableEntries) {
   EXPECT_EQ(st.root().section("a").integer("b"), 1);
   EXPECT_EQ(st.root().section("a").integer("c"), 3);
   EXPECT_NO_THROW(st.finish());
-  for (const auto& [key, fragment] : std::vector<std::pair<std::string, std::string>>{
-           {"s.v", "s[0]"}, {"s[2].v", "no entry [2]"}, {"a", "is a table"}, {"s", "array of tables"},
-           {"x[9]", "no entry [9]"}, {"b[0].c", "not an array"}, {"a..b", "not a key path"}, {dotted(100), "levels"}}) {
+  for (const auto& [key, fragment] : std::vector<std::pair<std::string, std::string>>{{"s.v", "s[0]"},
+                                                                                      {"s[2].v", "no entry [2]"},
+                                                                                      {"a", "is a table"},
+                                                                                      {"s", "array of tables"},
+                                                                                      {"x[9]", "no entry [9]"},
+                                                                                      {"b[0].c", "not an array"},
+                                                                                      {"a..b", "not a key path"},
+                                                                                      {dotted(100), "levels"}}) {
     Study bad = Study::parse(text, "s.toml", {{key, "1"}});
     const auto p = first_problem([&] { bad.finish(); });
     EXPECT_NE((p.message + " " + p.hint).find(fragment), std::string::npos) << key << ": " << p.str();

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/cli.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/io/vtk.hpp"
-#include "common/cli.hpp"
 
 namespace tdk::io {
 namespace {
@@ -43,13 +43,17 @@ TEST(VtkWriter, UnstructuredGridReadsBackThroughMeshioBitForBit) {
   write_file_atomic(dir / "l.vtu", to_vtu(sample(true)));
   const std::string out = run_python(
       "import meshio\n"
-      "p = meshio.read('" + (dir / "p.vtu").string() + "')\n"
-      "print(p.points.shape[0], p.cells[0].type, len(p.cells[0].data))\n"
-      "print(' '.join(repr(float(v)) for v in p.points.flatten()))\n"
-      "print(' '.join(repr(float(v)) for v in p.point_data['velocity_m_per_s'].flatten()))\n"
-      "print(' '.join(str(int(v)) for v in p.point_data['id'].flatten()))\n"
-      "l = meshio.read('" + (dir / "l.vtu").string() + "')\n"
-      "print(l.cells[0].type, l.cells[0].data.tolist(), [repr(float(v)) for v in l.cell_data['force_N'][0]])\n",
+      "p = meshio.read('" +
+          (dir / "p.vtu").string() +
+          "')\n"
+          "print(p.points.shape[0], p.cells[0].type, len(p.cells[0].data))\n"
+          "print(' '.join(repr(float(v)) for v in p.points.flatten()))\n"
+          "print(' '.join(repr(float(v)) for v in p.point_data['velocity_m_per_s'].flatten()))\n"
+          "print(' '.join(str(int(v)) for v in p.point_data['id'].flatten()))\n"
+          "l = meshio.read('" +
+          (dir / "l.vtu").string() +
+          "')\n"
+          "print(l.cells[0].type, l.cells[0].data.tolist(), [repr(float(v)) for v in l.cell_data['force_N'][0]])\n",
       dir);
   std::istringstream is(out);
   std::string line;
@@ -76,15 +80,20 @@ TEST(VtkWriter, PolyDataAndCollectionHaveTheVtkXmlStructure) {
   const std::string out = run_python(
       "import xml.etree.ElementTree as ET\n"
       "for f in ['p.vtp', 'l.vtp']:\n"
-      "    r = ET.parse('" + dir.string() + "/' + f).getroot()\n"
-      "    pc = r.find('PolyData/Piece')\n"
-      "    pts = [float(v) for v in pc.find('Points/DataArray').text.split()]\n"
-      "    vel = [float(v) for v in pc.find(\"PointData/DataArray[@Name='velocity_m_per_s']\").text.split()]\n"
-      "    cells = pc.find('Verts') if pc.get('NumberOfVerts') != '0' else pc.find('Lines')\n"
-      "    conn = cells.find(\"DataArray[@Name='connectivity']\").text.split()\n"
-      "    print(r.get('type'), pc.get('NumberOfPoints'), pc.get('NumberOfVerts'), pc.get('NumberOfLines'), len(pts), sum(vel), ' '.join(conn))\n"
-      "c = ET.parse('" + dir.string() + "/s.pvd').getroot()\n"
-      "print(c.get('type'), [(d.get('timestep'), d.get('file')) for d in c.iter('DataSet')])\n",
+      "    r = ET.parse('" +
+          dir.string() +
+          "/' + f).getroot()\n"
+          "    pc = r.find('PolyData/Piece')\n"
+          "    pts = [float(v) for v in pc.find('Points/DataArray').text.split()]\n"
+          "    vel = [float(v) for v in pc.find(\"PointData/DataArray[@Name='velocity_m_per_s']\").text.split()]\n"
+          "    cells = pc.find('Verts') if pc.get('NumberOfVerts') != '0' else pc.find('Lines')\n"
+          "    conn = cells.find(\"DataArray[@Name='connectivity']\").text.split()\n"
+          "    print(r.get('type'), pc.get('NumberOfPoints'), pc.get('NumberOfVerts'), pc.get('NumberOfLines'), "
+          "len(pts), sum(vel), ' '.join(conn))\n"
+          "c = ET.parse('" +
+          dir.string() +
+          "/s.pvd').getroot()\n"
+          "print(c.get('type'), [(d.get('timestep'), d.get('file')) for d in c.iter('DataSet')])\n",
       dir);
   std::istringstream is(out);
   std::string line;
@@ -113,17 +122,24 @@ TEST(VtkWriter, TriangleSurfaceReadsBackAsTrianglesInBothFormats) {
   const std::string out = run_python(
       "import meshio\n"
       "import xml.etree.ElementTree as ET\n"
-      "m = meshio.read('" + (dir / "t.vtu").string() + "')\n"
-      "print(m.cells[0].type, m.cells[0].data.tolist(), [repr(float(v)) for v in m.cell_data['area_m2'][0]])\n"
-      "pc = ET.parse('" + (dir / "t.vtp").string() + "').getroot().find('PolyData/Piece')\n"
-      "polys = pc.find('Polys')\n"
-      "print(pc.get('NumberOfPolys'), pc.get('NumberOfVerts'), polys.find(\"DataArray[@Name='connectivity']\").text.split(),"
-      " polys.find(\"DataArray[@Name='offsets']\").text.split())\n",
+      "m = meshio.read('" +
+          (dir / "t.vtu").string() +
+          "')\n"
+          "print(m.cells[0].type, m.cells[0].data.tolist(), [repr(float(v)) for v in m.cell_data['area_m2'][0]])\n"
+          "pc = ET.parse('" +
+          (dir / "t.vtp").string() +
+          "').getroot().find('PolyData/Piece')\n"
+          "polys = pc.find('Polys')\n"
+          "print(pc.get('NumberOfPolys'), pc.get('NumberOfVerts'), "
+          "polys.find(\"DataArray[@Name='connectivity']\").text.split(),"
+          " polys.find(\"DataArray[@Name='offsets']\").text.split())\n",
       dir);
   std::istringstream is(out);
   std::string line;
   std::getline(is, line);
-  EXPECT_EQ(line, "triangle [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]] ['5e-07', '5e-07', '8.660254037844386e-07', '5e-07']");
+  EXPECT_EQ(
+      line,
+      "triangle [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]] ['5e-07', '5e-07', '8.660254037844386e-07', '5e-07']");
   std::getline(is, line);
   EXPECT_EQ(line, "4 0 ['0', '2', '1', '0', '1', '3', '1', '2', '3', '0', '3', '2'] ['3', '6', '9', '12']");
   std::filesystem::remove_all(dir);

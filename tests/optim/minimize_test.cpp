@@ -48,7 +48,8 @@ TEST(EpsilonConstrainedDe, FindsTheKnownOptimumOfG08) {
   Box b{{0.0, 0.0}, {10.0, 10.0}};
   auto g08 = [](const std::vector<double>& x) {
     const double pi = 3.14159265358979323846;
-    const double f = -std::pow(std::sin(2 * pi * x[0]), 3) * std::sin(2 * pi * x[1]) / (std::pow(x[0], 3) * (x[0] + x[1]));
+    const double f =
+        -std::pow(std::sin(2 * pi * x[0]), 3) * std::sin(2 * pi * x[1]) / (std::pow(x[0], 3) * (x[0] + x[1]));
     const double g1 = x[0] * x[0] - x[1] + 1.0;
     const double g2 = 1.0 - x[0] + (x[1] - 4.0) * (x[1] - 4.0);
     return std::pair<double, double>{x[0] > 0.0 ? f : 0.0, std::max(0.0, g1) + std::max(0.0, g2)};

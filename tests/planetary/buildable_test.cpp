@@ -106,13 +106,14 @@ TEST(BuildableSynthesis, TheReportedTable2DesignIsACertificateBelow17point5mm) {
   d.theta10 = units::to_rad(15.31179612143174);
   d.theta20 = units::to_rad(36.603546848218521);
   d.clamp_offset = units::to_rad(-39.213569106131551);
-  const std::vector<double> f = {-0.070022122636189746, -0.23087496180984504, 0.49978204630425171, 0.095096696638933775,
-                                 -0.046634238082144598, -0.071918048629650302, 0.21976550166408901, 0.13647526775463534};
+  const std::vector<double> f = {-0.070022122636189746, -0.23087496180984504,  0.49978204630425171,
+                                 0.095096696638933775,  -0.046634238082144598, -0.071918048629650302,
+                                 0.21976550166408901,   0.13647526775463534};
   const BuildableOptions o;
   const BuildableResult r = evaluate_design(table2_poses(), d, f, o);
-  EXPECT_LT(units::to_mm(r.objective), 17.5);  // the target (notes' best: 17.1 mm)
+  EXPECT_LT(units::to_mm(r.objective), 17.5);   // the target (notes' best: 17.1 mm)
   EXPECT_GT(units::to_mm(r.objective), 12.98);  // the notes' lower bound over every ratio function
-  EXPECT_LE(r.penalty, 0.0);  // every constraint holds
+  EXPECT_LE(r.penalty, 0.0);                    // every constraint holds
   EXPECT_GE(r.ratio_min, 0.4);
   EXPECT_LE(r.ratio_max, 2.5);
   EXPECT_LE(r.max_slope, units::to_rad(30.0));

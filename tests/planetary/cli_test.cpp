@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/paths.hpp"
 #include "common/cli.hpp"
+#include "common/paths.hpp"
 #include "sample_design.hpp"
 
 namespace fs = std::filesystem;
@@ -45,7 +45,7 @@ const char* const kGivenDesign = tdk::planetary::test_designs::kGivenDesign;
 TEST(PlanetaryCli, PaperMethodPrintsTheOptimumAndExitsThreeForItsDefects) {
   const fs::path out = tmp("paper");
   const CliRun r = run("planetary synth " + std::string(TDK_SOURCE_DIR) + "/examples/seed002_paper.toml --json -q -o " +
-                    out.string());
+                       out.string());
   EXPECT_EQ(r.rc, 3) << r.out;  // finished, but the design has defects
   const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
   // The eq. (5) optimum (notes: 7.3554267e6 mm⁴ at (−87.331, 55.679, −0.193, 47.367) mm).
@@ -65,10 +65,11 @@ TEST(PlanetaryCli, PaperMethodPrintsTheOptimumAndExitsThreeForItsDefects) {
 TEST(PlanetaryCli, PosesFromCsvGiveTheSameOptimum) {
   const fs::path d = tmp("csv");
   fs::create_directories(d);
-  const std::string csv = write(d / "poses.csv",
-                                "x_mm,y_mm,angle_deg\n198.79,50.80,2.39\n186.00,62.30,13.47\n160.24,71.19,25.14\n"
-                                "140.31,-70.31,-17.22\n72.66,-177.16,-56.66\n54.77,-196.98,-54.61\n83.31,-178.14,-51.43\n"
-                                "47.72,-130.50,-30.75\n19.98,-46.52,-17.56\n181.62,32.14,-16.24\n");
+  const std::string csv =
+      write(d / "poses.csv",
+            "x_mm,y_mm,angle_deg\n198.79,50.80,2.39\n186.00,62.30,13.47\n160.24,71.19,25.14\n"
+            "140.31,-70.31,-17.22\n72.66,-177.16,-56.66\n54.77,-196.98,-54.61\n83.31,-178.14,-51.43\n"
+            "47.72,-130.50,-30.75\n19.98,-46.52,-17.56\n181.62,32.14,-16.24\n");
   const CliRun r = run("planetary synth --method paper --poses " + csv + " --json -q -o " + (d / "out").string());
   EXPECT_EQ(r.rc, 3) << r.out;
   const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
@@ -84,11 +85,13 @@ TEST(PlanetaryCli, BadInputIsExitTwoAndWritesNothing) {
     const char* expect;
   };
   const Case cases[] = {
-      {"few_poses", "[synthesis]\nmethod = \"paper\"\n[poses]\nx_mm = [1, 50, 100, 20]\ny_mm = [0, 10, -50, 30]\n"
-                    "angle_deg = [0, 10, 20, 30]\n",
+      {"few_poses",
+       "[synthesis]\nmethod = \"paper\"\n[poses]\nx_mm = [1, 50, 100, 20]\ny_mm = [0, 10, -50, 30]\n"
+       "angle_deg = [0, 10, 20, 30]\n",
        "at least 5 poses"},
-      {"radians", "[synthesis]\nmethod = \"paper\"\n[poses]\nx_mm = [198.79, 186.00, 160.24, 140.31, 72.66]\n"
-                  "y_mm = [50.80, 62.30, 71.19, -70.31, -177.16]\nangle_deg = [0.0417, 0.235, 0.439, -0.3, -0.989]\n",
+      {"radians",
+       "[synthesis]\nmethod = \"paper\"\n[poses]\nx_mm = [198.79, 186.00, 160.24, 140.31, 72.66]\n"
+       "y_mm = [50.80, 62.30, 71.19, -70.31, -177.16]\nangle_deg = [0.0417, 0.235, 0.439, -0.3, -0.989]\n",
        "look like radians"},
       {"ratio", std::string(kPoses) + "[buildable]\nratio_min = 1.2\n", "closing gear"},
       {"requirement", std::string(kPoses) + "[requirements]\nplanting_depth_min_mm = 30\nplanting_depth_max_mm = 20\n",
@@ -117,9 +120,9 @@ TEST(PlanetaryCli, SimulateAGivenDesignWritesTheMetricsAndCadFiles) {
   const CliRun r = run("planetary simulate " + f + " --json -q -o " + out.string());
   EXPECT_TRUE(r.rc == 0 || r.rc == 3) << r.out;
   const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
-  for (const char* k : {"objective", "fixed_pivot_mm", "moving_pivot_mm", "L1_mm", "L2_mm", "buildable",
-                        "max_position_error_mm", "max_angle_error_deg", "gearbox_radius_mm", "metrics", "requirements",
-                        "tolerance", "residuals"})
+  for (const char* k :
+       {"objective", "fixed_pivot_mm", "moving_pivot_mm", "L1_mm", "L2_mm", "buildable", "max_position_error_mm",
+        "max_angle_error_deg", "gearbox_radius_mm", "metrics", "requirements", "tolerance", "residuals"})
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_NEAR(j["L1_mm"].get<double>(), 92.0, 1e-9);
   for (const char* file : {"trajectory.csv", "pitch_curves.dxf", "pitch_planet4.xyz", "ratio.csv", "trajectory.svg"})
@@ -251,7 +254,8 @@ TEST(PlanetaryCli, APoseIndexOutOfRangeIsExitTwoWithTheKeyAndWritesNothing) {
   // Once a crash (exit 139): the range check recorded the problem and the value was used as an index.
   const fs::path d = tmp("pose_index");
   const std::string paper = std::string(TDK_SOURCE_DIR) + "/examples/seed002_paper.toml";
-  const CliRun r = run("planetary synth " + paper + " --set planting.hole_pose_a=1000000000 -q -o " + (d / "a").string());
+  const CliRun r =
+      run("planetary synth " + paper + " --set planting.hole_pose_a=1000000000 -q -o " + (d / "a").string());
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("planting.hole_pose_a"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(d / "a"));

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "sample_design.hpp"
 #include "tdk/core/units.hpp"
 #include "tdk/planetary/buildable.hpp"
 #include "tdk/planetary/metrics.hpp"
-#include "sample_design.hpp"
 
 using namespace tdk;
 using namespace tdk::planetary;
@@ -22,10 +22,10 @@ TEST(SeedlingBox, SignedDistanceToTheQuarterPlaneCaseByCase) {
   PlantingSpec s;
   s.tray_angle = kPi / 2;  // a vertical face: the box is {x ≥ 0, y ≥ 0} for the edge at the origin
   const Vec2 e(0.0, 0.0);
-  EXPECT_NEAR(tray_distance(s, e, Vec2(-0.003, 0.004)), 0.003, 1e-15);  // in front of the face
-  EXPECT_NEAR(tray_distance(s, e, Vec2(-0.003, -0.004)), 0.005, 1e-15); // nearest the edge: 3-4-5
-  EXPECT_NEAR(tray_distance(s, e, Vec2(0.001, -0.002)), 0.002, 1e-15);  // below the lower edge
-  EXPECT_NEAR(tray_distance(s, e, Vec2(0.002, 0.005)), -0.002, 1e-15);  // inside: 2 mm behind the face
+  EXPECT_NEAR(tray_distance(s, e, Vec2(-0.003, 0.004)), 0.003, 1e-15);   // in front of the face
+  EXPECT_NEAR(tray_distance(s, e, Vec2(-0.003, -0.004)), 0.005, 1e-15);  // nearest the edge: 3-4-5
+  EXPECT_NEAR(tray_distance(s, e, Vec2(0.001, -0.002)), 0.002, 1e-15);   // below the lower edge
+  EXPECT_NEAR(tray_distance(s, e, Vec2(0.002, 0.005)), -0.002, 1e-15);   // inside: 2 mm behind the face
   // At the seed's 55°: edge + 3u + 4n is 4 in front, edge − 3u + 4n is 5 from the edge.
   s.tray_angle = units::to_rad(55.0);
   const Vec2 u(std::cos(s.tray_angle), std::sin(s.tray_angle)), n(-u.y(), u.x());
@@ -53,10 +53,10 @@ TEST(PathMetrics, CircularPathAgainstHandComputation) {
   s.tray_angle = kPi / 2;
   s.tray_edge = Vec2(R + 0.01, -0.05);
   PoseSamples js;
-  js.pick = 900;          // α = 90°
-  js.pick_end = 1200;     // α = 120°
+  js.pick = 900;       // α = 90°
+  js.pick_end = 1200;  // α = 120°
   js.hole_a = js.hole_b = 0;
-  js.pick_start = 3000;   // α = 300°
+  js.pick_start = 3000;  // α = 300°
   Metrics mt;
   path_metrics(x.data(), y.data(), phi.data(), m, js, s, 2 * kPi, mt);
   // Samples hit exactly: 1e-12 is rounding of sin/cos.
@@ -122,8 +122,8 @@ TEST(Requirements, ViolationCountsOnlyTheEnforcedOnesWithTheirMargin) {
   m.tray_clearance = 0.003;
   m.gearbox_radius = 0.12;
   Requirements r;
-  r.pushing_angle_min = units::to_rad(50.0);  // exact (the defaults are printed to 1e-10 rad)
-  const double w = 1e-3 / units::deg.to_si;  // 1 mm per degree
+  r.pushing_angle_min = units::to_rad(50.0);                 // exact (the defaults are printed to 1e-10 rad)
+  const double w = 1e-3 / units::deg.to_si;                  // 1 mm per degree
   EXPECT_EQ(requirement_violation(m, r, w, 0.0, 0.0), 0.0);  // nothing enforced
   r.enforce = 1u << kPushingAngle;
   EXPECT_NEAR(requirement_violation(m, r, w, 0.0, 0.0), 5e-3, 1e-15);  // 5° short: 5 mm

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include "sample_design.hpp"
 #include "tdk/planetary/buildable.hpp"
 #include "tdk/planetary/metrics.hpp"
 #include "tdk/planetary/train.hpp"
-#include "sample_design.hpp"
 
 using namespace tdk;
 using namespace tdk::planetary;

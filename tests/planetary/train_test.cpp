@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include "sample_design.hpp"
 #include "tdk/planetary/buildable.hpp"
 #include "tdk/planetary/metrics.hpp"
 #include "tdk/planetary/train.hpp"
-#include "sample_design.hpp"
 
 using namespace tdk;
 using namespace tdk::planetary;
@@ -20,7 +20,7 @@ TEST(PlanetaryTrain, ConstantRatioMovesLikeACircularPlanetaryTrain) {
   // I ≡ 1: circular gears, the arm keeps its direction (pure translation on a circle of radius L1).
   TrainDesign d = sample_design({0.0, 0.0}, 720);
   const TrainGears g = build_gears(d);
-  EXPECT_NEAR(g.ks, 1.0, 1e-13);  // a mean of 720 terms: 720 ε of rounding
+  EXPECT_NEAR(g.ks, 1.0, 1e-13);                                        // a mean of 720 terms: 720 ε of rounding
   for (double r : g.stage1.driver.r) EXPECT_NEAR(r, d.a12 / 2, 1e-15);  // r1 = a/(1 + 1)
   const Trajectory t = trajectory_from_gears(d, g, kTwoPi);
   for (std::size_t j = 0; j < t.x.size(); j += 17) {
@@ -45,7 +45,8 @@ TEST(PlanetaryTrain, GearsCloseAndMeshingArcsMatch) {
   // Rolled arcs agree (O(h²) trapezoid on the driven gear's non-uniform grid: 1e-6 relative).
   for (const auto* p : {&g.stage1, &g.stage2}) {
     const double per = p->driver.perimeter();
-    for (std::size_t j = 0; j < p->driver_arc.size(); j += 360) EXPECT_NEAR(p->driver_arc[j], p->driven_arc[j], 1e-6 * per);
+    for (std::size_t j = 0; j < p->driver_arc.size(); j += 360)
+      EXPECT_NEAR(p->driver_arc[j], p->driven_arc[j], 1e-6 * per);
     // Centre distance: r1 + r2 = a at every sample (algebraic).
     for (std::size_t j = 0; j < p->driver.r.size(); j += 97)
       EXPECT_NEAR(p->driver.r[j] + p->driven.r[j], p->center_distance, 1e-15);

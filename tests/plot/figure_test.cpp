@@ -81,6 +81,6 @@ TEST(Figure, FilledContourIsBandPathsNotCellRectangles) {
   std::size_t paths = 0, rects = 0;
   for (std::size_t p = s.find("<path"); p != std::string::npos; p = s.find("<path", p + 1)) ++paths;
   for (std::size_t p = s.find("<rect"); p != std::string::npos; p = s.find("<rect", p + 1)) ++rects;
-  EXPECT_EQ(paths, 4u);  // four bands: below 0.25, 0.25..0.5, 0.5..1, above 1
+  EXPECT_EQ(paths, 4u);   // four bands: below 0.25, 0.25..0.5, 0.5..1, above 1
   EXPECT_LT(rects, 20u);  // frame, background, clip, colour-bar bands
 }

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "common/paths.hpp"
 #include "common/cli.hpp"
+#include "common/paths.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/plot/layout_check.hpp"
 
@@ -73,7 +73,8 @@ TEST(ReportCli, FigureSectionAndDisplayNamesReachEveryFigureAndReportWritesAPage
 
 TEST(ReportCli, ReportDirBuildsAPageFromAnyOutputFolder) {
   const fs::path dir = tdk::test::scratch_dir("report_dir");
-  const auto a = run_tdk({"doe", "analyze", (kExamples / "seed003_bbd.toml").string(), "-q", "-o", (dir / "o").string()});
+  const auto a =
+      run_tdk({"doe", "analyze", (kExamples / "seed003_bbd.toml").string(), "-q", "-o", (dir / "o").string()});
   ASSERT_EQ(a.rc, 0) << a.err;
   ASSERT_FALSE(fs::exists(dir / "o" / "report.html"));
   const auto r = run_tdk({"report", (dir / "o").string(), "-q"});

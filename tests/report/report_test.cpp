@@ -38,7 +38,8 @@ std::string page() {
   for (int c = 0; c < 30; ++c) row.emplace_back(std::string("a long cell text without any break ") + std::to_string(c));
   wide.add_row(row);
   Table longt({"run", "value", "verdict"});
-  for (int r = 0; r < 40; ++r) longt.add_row({static_cast<long long>(r), r * 0.5, std::string(r == 7 ? "FAIL" : "pass")});
+  for (int r = 0; r < 40; ++r)
+    longt.add_row({static_cast<long long>(r), r * 0.5, std::string(r == 7 ? "FAIL" : "pass")});
   tdk::CheckList checks;
   checks.checks.push_back(tdk::make_check("a.b", "picking angle", "deg", 31, 0, 30, "seed 002, §1.2.1 (1)"));
   checks.checks.push_back(tdk::make_check("a.c", "depth", "mm", 40, 30, 60));
@@ -111,9 +112,10 @@ TEST(Report, NothingOverflowsThePageInHeadlessChromium) {
   tdk::io::write_file_atomic(dir / "report.html", h);
   const char* keep = std::getenv("TDK_REPORT_SCREENSHOT");  // a file name to keep the screenshot
   const fs::path png = keep && *keep ? fs::path(keep) : dir / "report.png";
-  const std::string cmd = "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1000,1400 "
-                          "--screenshot='" + png.string() + "' --dump-dom 'file://" + (dir / "report.html").string() +
-                          "' 2>/dev/null";
+  const std::string cmd =
+      "chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1000,1400 "
+      "--screenshot='" +
+      png.string() + "' --dump-dom 'file://" + (dir / "report.html").string() + "' 2>/dev/null";
   std::string dom;
   if (FILE* p = ::popen(cmd.c_str(), "r")) {
     char buf[4096];

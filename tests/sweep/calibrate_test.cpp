@@ -28,7 +28,8 @@ TEST(Calibration, RecoversParametersThatReproduceAHiddenTruth) {
   const fs::path d = fs::temp_directory_path() / ("tdk_calibrate_test_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
-  io::write_file_atomic(d / "test.toml", io::read_file(fs::path(TDK_SOURCE_DIR) / "examples" / "dem_calibrate_repose.toml"));
+  io::write_file_atomic(d / "test.toml",
+                        io::read_file(fs::path(TDK_SOURCE_DIR) / "examples" / "dem_calibrate_repose.toml"));
 
   // The truth: the hidden parameters, measured as a laboratory measures, the mean of three heaps
   // (three packings: the single-heap spread is about 0.8° and 0.01 here).
@@ -81,8 +82,9 @@ TEST(Calibration, RecoversParametersThatReproduceAHiddenTruth) {
   }
   RecordProperty("mu_s_error", std::to_string(r.optimum[0] - 0.43));
   RecordProperty("mu_r_error", std::to_string(r.optimum[1] - 0.07));
-  std::printf("hidden truth mu_s 0.43, mu_r 0.07 -> calibrated %.3f, %.3f (repose %.2f deg, phi %.4f; verified %.2f, %.4f)\n",
-              r.optimum[0], r.optimum[1], repose, phi, r.verified_mean[0], r.verified_mean[1]);
+  std::printf(
+      "hidden truth mu_s 0.43, mu_r 0.07 -> calibrated %.3f, %.3f (repose %.2f deg, phi %.4f; verified %.2f, %.4f)\n",
+      r.optimum[0], r.optimum[1], repose, phi, r.verified_mean[0], r.verified_mean[1]);
   fs::remove_all(d);
 }
 

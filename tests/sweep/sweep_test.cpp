@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/paths.hpp"
 #include "common/cli.hpp"
+#include "common/paths.hpp"
 #include "tdk/core/error.hpp"
 #include "tdk/io/atomic_file.hpp"
 #include "tdk/io/csv.hpp"
@@ -159,7 +159,8 @@ TEST(SweepRun, TwoMpiRanksGiveTheBitsOfOneWorker) {
   // OpenMPI refuses root without these; loopback only (--oversubscribe on a small machine).
   const std::string cmd =
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader "
-      "mpirun -np 2 --oversubscribe '" + TDK_CLI_PATH + "' sweep run '" + p.string() + "' --mpi -o '" + (d / "mpi").string() + "' > /dev/null 2>&1";
+      "mpirun -np 2 --oversubscribe '" +
+      TDK_CLI_PATH + "' sweep run '" + p.string() + "' --mpi -o '" + (d / "mpi").string() + "' > /dev/null 2>&1";
   ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 0);
   ASSERT_EQ(tdk({"sweep", "collect", p.string(), "-o", (d / "mpi").string()}), 0);
   EXPECT_EQ(io::read_file(d / "j1" / "results.csv"), io::read_file(d / "mpi" / "results.csv"));

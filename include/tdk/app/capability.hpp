@@ -39,7 +39,7 @@ struct Flag {
   };
   std::string name;  ///< long flag name without dashes, e.g. "lift_mm"
   std::string help;
-  std::string key;   ///< dotted study key it overrides; empty: a plain option in Invocation::options
+  std::string key;  ///< dotted study key it overrides; empty: a plain option in Invocation::options
   Kind kind = Kind::kValue;
   std::string value_name = "VALUE";
 
@@ -64,8 +64,8 @@ std::string list_value_to_toml(const std::string& value);
 /// What a verb's Output hands to an in-process caller (the Python package) as it writes: every
 /// table and SVG figure, in order, whether or not files are written.
 struct Capture {
-  std::vector<std::pair<std::string, Table>> tables;       ///< (CSV file name, table)
-  std::vector<std::pair<std::string, std::string>> svgs;   ///< (SVG file name, SVG text)
+  std::vector<std::pair<std::string, Table>> tables;      ///< (CSV file name, table)
+  std::vector<std::pair<std::string, std::string>> svgs;  ///< (SVG file name, SVG text)
 };
 
 /// Everything a verb gets from the command line.
@@ -103,10 +103,10 @@ enum class Outcome {
 
 /// What a verb returns; the CLI prints `text` (or `json` with --json) and exits with `exit_code`.
 struct VerbResult {
-  int exit_code = 0;        ///< 0 ok, 3 finished but not converged / design fails its requirements
+  int exit_code = 0;  ///< 0 ok, 3 finished but not converged / design fails its requirements
   nlohmann::json json = nlohmann::json::object();
-  std::string text;         ///< short human summary
-  report::Section section;  ///< this run's part of the report
+  std::string text;                ///< short human summary
+  report::Section section;         ///< this run's part of the report
   std::vector<std::string> files;  ///< files written, relative to out_dir
   Outcome outcome = Outcome::kOk;  ///< verbs with a body set this; the registry sets exit_code from it
 };
@@ -209,8 +209,8 @@ std::string verb_report_html(const std::string& capability_verb, const VerbResul
 
 /// Writes summary.json and run.json for a verb, adds them to `r.files` (older-form verbs only; the
 /// skeleton does this for verbs with a body).
-void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st,
-                          VerbResult& r, double wall_s);
+void write_standard_files(const Invocation& inv, const std::string& capability_verb, const io::Study& st, VerbResult& r,
+                          double wall_s);
 
 /// The result of an `audit` verb body: JSON {"capability", "audit"}, the audit as text, a report
 /// section `section_id` titled `section_title`, and audit.csv.

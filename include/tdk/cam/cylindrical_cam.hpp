@@ -17,16 +17,16 @@ namespace tdk::cam {
 
 /// Geometry of the cam (SI units). Every field is validated by the study parser.
 struct CamGeometry {
-  double outer_diameter = 0.025;  ///< D, m (seed: 25 mm)
-  double groove_depth = 0.005;    ///< m (seed: 5 mm); < D/2
-  double groove_width = 0.012;    ///< m (seed: 12 mm); ≥ ball diameter
-  int grooves = 2;                ///< grooves, one follower each (seed: 2, opposite hand)
-  double lift = 0.0125;           ///< h, follower lift, m (seed: 12.5 mm)
+  double outer_diameter = 0.025;          ///< D, m (seed: 25 mm)
+  double groove_depth = 0.005;            ///< m (seed: 5 mm); < D/2
+  double groove_width = 0.012;            ///< m (seed: 12 mm); ≥ ball diameter
+  int grooves = 2;                        ///< grooves, one follower each (seed: 2, opposite hand)
+  double lift = 0.0125;                   ///< h, follower lift, m (seed: 12.5 mm)
   double rise_angle = 3.141592653589793;  ///< cam angle of the rise, rad (seed: π); return over 2π − rise
-  kinematics::MotionLaw rise_law = kinematics::MotionLaw::kHarmonic;    ///< seed: harmonic (seed 001, eq. (1))
+  kinematics::MotionLaw rise_law = kinematics::MotionLaw::kHarmonic;  ///< seed: harmonic (seed 001, eq. (1))
   kinematics::MotionLaw return_law = kinematics::MotionLaw::kHarmonic;
-  double ball_diameter = 0.012;   ///< follower ball, m (seed: Ø12 mm)
-  double min_spacing = 0.025;     ///< finger spacing at s = 0, m (seed: 25 mm; range 25–50 mm)
+  double ball_diameter = 0.012;                      ///< follower ball, m (seed: Ø12 mm)
+  double min_spacing = 0.025;                        ///< finger spacing at s = 0, m (seed: 25 mm; range 25–50 mm)
   double pressure_angle_limit = 0.5235987755982988;  ///< [φ], rad (seed: 30°)
 };
 
@@ -71,12 +71,12 @@ std::vector<PressureAnglePeak> pressure_angle_peaks(const CamGeometry& g);
 /// x = r·φ (m of arc length at radius r), y = s (m, axial). Walls are the centreline offset by
 /// ±width/2 along its normal in the developed plane at r_m.
 struct GrooveCurves {
-  std::vector<double> phi;                 ///< rad, 0 … 2π
-  std::vector<double> s;                   ///< axial follower position, m
-  std::vector<double> x_mean, x_outer, x_inner;  ///< developed arc length at r_m, D/2, r_inner, m
+  std::vector<double> phi;                                         ///< rad, 0 … 2π
+  std::vector<double> s;                                           ///< axial follower position, m
+  std::vector<double> x_mean, x_outer, x_inner;                    ///< developed arc length at r_m, D/2, r_inner, m
   std::vector<double> wall_x_lo, wall_y_lo, wall_x_hi, wall_y_hi;  ///< developed walls at r_m, m
-  std::vector<double> cx, cy, cz;          ///< 3-D centreline on the mean cylinder, m (z axial)
-  std::vector<double> alpha_mean, alpha_outer, alpha_inner;  ///< pressure angle, rad
+  std::vector<double> cx, cy, cz;                                  ///< 3-D centreline on the mean cylinder, m (z axial)
+  std::vector<double> alpha_mean, alpha_outer, alpha_inner;        ///< pressure angle, rad
 };
 /// `n` ≥ 3 points over one revolution, ends included.
 GrooveCurves groove_curves(const CamGeometry& g, std::size_t n);

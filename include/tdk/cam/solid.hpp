@@ -18,8 +18,8 @@ struct BarrelSpec {
 };
 
 struct Barrel {
-  io::Mesh mesh;  ///< the facets (STL): quads between neighbouring stations
-  io::Loft loft;  ///< the same stations as rings, one per profile point (STEP: one ruled band each)
+  io::Mesh mesh;        ///< the facets (STL): quads between neighbouring stations
+  io::Loft loft;        ///< the same stations as rings, one per profile point (STEP: one ruled band each)
   double length = 0.0;  ///< axial length, m: grooves × (lift + width) + (grooves + 1) × land
 };
 

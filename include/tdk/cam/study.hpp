@@ -38,8 +38,8 @@ struct CamSpec {
   ContactModel contact = ContactModel::kHertzPoint;
   Material cam_material = seed001_resin();
   Material ball_material = seed001_steel();
-  double legacy_g = 10.0;              ///< m/s²; the g of the paper's Table 2 (contact.legacy_g_m_per_s2)
-  bool legacy_eq5 = false;             ///< the r_m pressure-angle check uses seed 001, eq. (5) as printed
+  double legacy_g = 10.0;   ///< m/s²; the g of the paper's Table 2 (contact.legacy_g_m_per_s2)
+  bool legacy_eq5 = false;  ///< the r_m pressure-angle check uses seed 001, eq. (5) as printed
   std::vector<ScheduleSpec> schedules;
   std::vector<std::string> schedule_origin;  ///< how each schedule's spacings were obtained
 };
@@ -58,14 +58,14 @@ struct CamRun {
   GrooveCurves curves;
   std::vector<PressureAnglePeak> alpha;  ///< at the mean, outer and inner radius
   std::vector<Schedule> schedules;
-  double acceleration = 0.0;             ///< of the carried mass, used for inertia and contact, m/s²
+  double acceleration = 0.0;  ///< of the carried mass, used for inertia and contact, m/s²
   std::string acceleration_source;
-  double slope = 0.0;                    ///< max ds/dx at r_m
+  double slope = 0.0;  ///< max ds/dx at r_m
   ForceResult forces;
-  double contact_force = 0.0;            ///< N (infinite when self-locking)
-  double stress = 0.0;                   ///< Pa, the chosen model (infinite when self-locking)
+  double contact_force = 0.0;  ///< N (infinite when self-locking)
+  double stress = 0.0;         ///< Pa, the chosen model (infinite when self-locking)
   HertzPoint hertz;
-  double line_stress = 0.0;              ///< Pa, legacy line model (always computed, for comparison)
+  double line_stress = 0.0;  ///< Pa, legacy line model (always computed, for comparison)
   DriveCheck drive;
   CheckList checks;
 };

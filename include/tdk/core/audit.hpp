@@ -13,17 +13,17 @@
 namespace tdk {
 
 enum class Verdict {
-  kAgrees,    ///< the paper's figure follows from its equations (within the printed precision)
-  kDiffers,   ///< it does not; `reason` says why
-  kDerived,   ///< the paper gives no figure; tdk's value is shown for reference
-  kModel,     ///< a different (better) model than the paper's; both shown
+  kAgrees,   ///< the paper's figure follows from its equations (within the printed precision)
+  kDiffers,  ///< it does not; `reason` says why
+  kDerived,  ///< the paper gives no figure; tdk's value is shown for reference
+  kModel,    ///< a different (better) model than the paper's; both shown
 };
 const char* to_string(Verdict v);
 
 struct AuditRow {
-  std::string id;        ///< stable identifier, e.g. "cam.pressure_angle_max"
-  std::string quantity;  ///< what, in words
-  std::string unit;      ///< unit of paper and computed values ("mm", "deg", "" for none)
+  std::string id;               ///< stable identifier, e.g. "cam.pressure_angle_max"
+  std::string quantity;         ///< what, in words
+  std::string unit;             ///< unit of paper and computed values ("mm", "deg", "" for none)
   std::optional<double> paper;  ///< the paper's printed figure (none if the paper prints none)
   double computed = 0.0;        ///< tdk's value from the equations
   Verdict verdict = Verdict::kAgrees;

@@ -12,15 +12,15 @@
 namespace tdk {
 
 struct Check {
-  std::string id;        ///< stable identifier, e.g. "needle.root_opening"
-  std::string name;      ///< in words
-  std::string unit;      ///< unit of value, bounds and margin as shown ("mm", "deg")
-  double value = 0.0;    ///< the design's value
+  std::string id;                                           ///< stable identifier, e.g. "needle.root_opening"
+  std::string name;                                         ///< in words
+  std::string unit;                                         ///< unit of value, bounds and margin as shown ("mm", "deg")
+  double value = 0.0;                                       ///< the design's value
   double lower = -std::numeric_limits<double>::infinity();  ///< admissible lower bound
   double upper = std::numeric_limits<double>::infinity();   ///< admissible upper bound
   bool pass = true;
-  double margin = 0.0;   ///< distance to the nearest bound, positive inside, negative outside
-  std::string note;      ///< the rule, the equation, or why it fails
+  double margin = 0.0;  ///< distance to the nearest bound, positive inside, negative outside
+  std::string note;     ///< the rule, the equation, or why it fails
 
   std::string bound_text() const;  ///< "≤ 30", "≥ 12.7", "40 … 56.57"
 };

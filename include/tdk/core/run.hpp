@@ -15,9 +15,9 @@ using ProgressFn = std::function<void(double fraction, std::string_view message)
 
 /// Options shared by every run: seed, threads, progress and cancellation.
 struct RunOptions {
-  std::uint64_t seed = 1;                  ///< seed of every random stream in the run
-  int threads = 1;                         ///< worker threads (results are identical at any count)
-  ProgressFn progress;                     ///< may be empty
+  std::uint64_t seed = 1;                     ///< seed of every random stream in the run
+  int threads = 1;                            ///< worker threads (results are identical at any count)
+  ProgressFn progress;                        ///< may be empty
   const std::atomic<bool>* cancel = nullptr;  ///< set to true to ask a long run to stop cleanly
 
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
@@ -36,8 +36,8 @@ struct Summary {
   Status status = Status::kConverged;
   std::string message;
   long iterations = 0;
-  double wall_s = 0.0;                 ///< wall time of the run, s
-  std::vector<std::string> warnings;   ///< numerical trouble, counted and described
+  double wall_s = 0.0;                ///< wall time of the run, s
+  std::vector<std::string> warnings;  ///< numerical trouble, counted and described
 
   bool ok() const { return status == Status::kConverged; }
   void warn(std::string w) { warnings.push_back(std::move(w)); }

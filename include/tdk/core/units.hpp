@@ -30,7 +30,7 @@ inline constexpr Unit deg{"deg", kPi / 180.0};
 inline constexpr Unit s{"s", 1.0};
 inline constexpr Unit ms{"ms", 1e-3};
 inline constexpr Unit r_per_min{"r_per_min", 2.0 * kPi / 60.0};  ///< to rad/s
-inline constexpr Unit per_min{"per_min", 1.0 / 60.0};              ///< to 1/s
+inline constexpr Unit per_min{"per_min", 1.0 / 60.0};            ///< to 1/s
 inline constexpr Unit m_per_s{"m_per_s", 1.0};
 inline constexpr Unit mm_per_s{"mm_per_s", 1e-3};
 inline constexpr Unit m_per_s2{"m_per_s2", 1.0};
@@ -48,7 +48,7 @@ inline constexpr Unit kg_per_m3{"kg_per_m3", 1.0};
 inline constexpr Unit J_per_m2{"J_per_m2", 1.0};
 inline constexpr Unit percent{"percent", 0.01};
 inline constexpr Unit Hz{"Hz", 1.0};  ///< frequency, 1/s
-inline constexpr Unit one{"", 1.0};  ///< dimensionless
+inline constexpr Unit one{"", 1.0};   ///< dimensionless
 
 constexpr double to_deg(double rad_value) { return rad_value * 180.0 / kPi; }
 constexpr double to_rad(double deg_value) { return deg_value * kPi / 180.0; }

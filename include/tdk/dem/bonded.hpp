@@ -41,10 +41,10 @@ struct BondInit {
 /// A particle on a prescribed path: x(t) = x0 + velocity t, no rotation. The forces on it are the
 /// reaction the support supplies (held_forces()).
 struct ParticleHold {
-  std::string name;       ///< for the time series ("root_first")
-  std::uint32_t id = 0;   ///< particle creation index
-  Vec3 x0;                ///< position at t = 0 (m)
-  Vec3 velocity;          ///< m/s
+  std::string name;      ///< for the time series ("root_first")
+  std::uint32_t id = 0;  ///< particle creation index
+  Vec3 x0;               ///< position at t = 0 (m)
+  Vec3 velocity;         ///< m/s
 };
 
 /// A constant force on one particle (N), e.g. a tip load.
@@ -108,7 +108,7 @@ struct BondRecord {
   double sigma = 0.0;          ///< tensile stress of the breakage test (Pa)
   double tau = 0.0;            ///< shear stress of the breakage test (Pa)
   bool broken = false;
-  int broke_by = 0;            ///< 1 tension, 2 shear
+  int broke_by = 0;  ///< 1 tension, 2 shear
 };
 std::vector<BondRecord> bond_records(const Model& model, const State& s);
 
@@ -117,6 +117,7 @@ std::vector<BondRecord> bond_records(const Model& model, const State& s);
 /// Verlet needs dt well below it (a chain is stable below 1.4 of it, a bonded lattice below ~0.8).
 /// Infinite without bonds. `bonds` as for init_bonded, radii (m) and masses (kg) by creation index.
 double bond_oscillation_time(const Model& model, const std::vector<BondInit>& bonds, const std::vector<Vec3>& x,
-                             const std::vector<double>& r, const std::vector<double>& m, const std::vector<int>& material);
+                             const std::vector<double>& r, const std::vector<double>& m,
+                             const std::vector<int>& material);
 
 }  // namespace tdk::dem

@@ -24,12 +24,12 @@ namespace tdk::dem {
 
 /// The bond material of a pair of particle materials. SI.
 struct BondMaterial {
-  double radius_multiplier = 1.0;  ///< lambda (-), > 0: Rb = lambda min(R_i, R_j)
-  double youngs_modulus = 0.0;     ///< Eb (Pa), > 0
-  double shear_modulus = 0.0;      ///< Gb (Pa), > 0 (Eb / (2 (1 + nu)))
+  double radius_multiplier = 1.0;                                     ///< lambda (-), > 0: Rb = lambda min(R_i, R_j)
+  double youngs_modulus = 0.0;                                        ///< Eb (Pa), > 0
+  double shear_modulus = 0.0;                                         ///< Gb (Pa), > 0 (Eb / (2 (1 + nu)))
   double tensile_strength = std::numeric_limits<double>::infinity();  ///< sigma_c (Pa)
   double shear_strength = std::numeric_limits<double>::infinity();    ///< tau_c (Pa)
-  double damping_ratio = 0.0;      ///< beta (-), >= 0, per mode
+  double damping_ratio = 0.0;                                         ///< beta (-), >= 0, per mode
 };
 
 /// One bond and its stored loads.
@@ -41,15 +41,15 @@ struct Bond {
   Vec3 mt;                     ///< stored twisting moment on i (N m), along n
   Vec3 mb;                     ///< stored bending moment on i (N m), in the section plane
   bool broken = false;
-  std::uint8_t broke_by = 0;   ///< 1 tension, 2 shear, when broken
+  std::uint8_t broke_by = 0;  ///< 1 tension, 2 shear, when broken
 };
 
 /// The kinematic state of one particle as a bond sees it.
 struct BondBody {
-  Vec3 x, v, w;            ///< centre (m), velocity (m/s), angular velocity (rad/s)
-  double r = 0.0;          ///< radius (m)
-  double m = 0.0;          ///< mass (kg)
-  double inertia = 0.0;    ///< moment of inertia (kg m^2)
+  Vec3 x, v, w;          ///< centre (m), velocity (m/s), angular velocity (rad/s)
+  double r = 0.0;        ///< radius (m)
+  double m = 0.0;        ///< mass (kg)
+  double inertia = 0.0;  ///< moment of inertia (kg m^2)
 };
 
 /// Forces of one bond on i (f, t_i) and the torque on j (t_j); j's force is -f.
@@ -73,7 +73,7 @@ BondStress bond_stress(const Bond& bond, const BondBody& a, const BondBody& b, c
 
 /// Bonds between every pair of particles whose gap is at most `gap_fraction` (r_i + r_j), in a fixed
 /// order (i ascending, then j). A cell grid keeps this O(N). `x` (m), `r` (m).
-std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs(const std::vector<Vec3>& x, const std::vector<double>& r,
-                                                                    double gap_fraction);
+std::vector<std::pair<std::uint32_t, std::uint32_t>> touching_pairs(const std::vector<Vec3>& x,
+                                                                    const std::vector<double>& r, double gap_fraction);
 
 }  // namespace tdk::dem

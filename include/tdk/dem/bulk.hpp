@@ -60,30 +60,30 @@ Coordination coordination(const std::vector<Vec3>& x, const std::vector<double>&
 struct HeapSpec {
   enum class Profile { kRadial, kX };
   Profile profile = Profile::kRadial;
-  Vec3 axis;                 ///< kRadial: a point of the heap axis (m); z ignored
-  double floor_z = 0.0;      ///< height of the floor the heap stands on (m)
-  double bin_width = 0.0;    ///< m, > 0; about one particle diameter
-  int sectors = 8;           ///< kRadial: azimuthal sectors (>= 1)
-  double fit_from = 0.2;     ///< lower end of the fitted flank, fraction of H (toe excluded)
-  double fit_to = 0.8;       ///< upper end, fraction of H (crest excluded); fit_from < fit_to <= 1
+  Vec3 axis;               ///< kRadial: a point of the heap axis (m); z ignored
+  double floor_z = 0.0;    ///< height of the floor the heap stands on (m)
+  double bin_width = 0.0;  ///< m, > 0; about one particle diameter
+  int sectors = 8;         ///< kRadial: azimuthal sectors (>= 1)
+  double fit_from = 0.2;   ///< lower end of the fitted flank, fraction of H (toe excluded)
+  double fit_to = 0.8;     ///< upper end, fraction of H (crest excluded); fit_from < fit_to <= 1
 };
 
 struct HeapFlank {
-  double angle = 0.0;          ///< rad; NaN when fewer than 3 bins qualify
-  double slope = 0.0;          ///< dh/ds of the fit (-)
-  double intercept = 0.0;      ///< h at s = 0 (m, above the floor)
-  std::vector<int> bins;       ///< indices into HeapProfile::s of the fitted bins
-  double rms_residual = 0.0;   ///< of the fitted bins about the line (m)
+  double angle = 0.0;         ///< rad; NaN when fewer than 3 bins qualify
+  double slope = 0.0;         ///< dh/ds of the fit (-)
+  double intercept = 0.0;     ///< h at s = 0 (m, above the floor)
+  std::vector<int> bins;      ///< indices into HeapProfile::s of the fitted bins
+  double rms_residual = 0.0;  ///< of the fitted bins about the line (m)
 };
 
 struct HeapProfile {
-  std::vector<double> s;       ///< bin centres (m)
-  std::vector<double> h;       ///< surface height above the floor (m); NaN for an empty bin
-  double height = 0.0;         ///< H (m)
-  double crest_s = 0.0;        ///< s of the crest bin (m)
-  HeapFlank left, right;       ///< kX: both sides of the crest; kRadial: `right` only
-  double angle = 0.0;          ///< the angle of repose (rad): kRadial right.angle, kX the mean of the valid flanks
-  std::string message;         ///< why the angle is NaN, when it is
+  std::vector<double> s;  ///< bin centres (m)
+  std::vector<double> h;  ///< surface height above the floor (m); NaN for an empty bin
+  double height = 0.0;    ///< H (m)
+  double crest_s = 0.0;   ///< s of the crest bin (m)
+  HeapFlank left, right;  ///< kX: both sides of the crest; kRadial: `right` only
+  double angle = 0.0;     ///< the angle of repose (rad): kRadial right.angle, kX the mean of the valid flanks
+  std::string message;    ///< why the angle is NaN, when it is
 };
 HeapProfile fit_heap(const std::vector<Vec3>& x, const std::vector<double>& r, const HeapSpec& spec);
 

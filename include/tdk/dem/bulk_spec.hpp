@@ -16,10 +16,10 @@
 namespace tdk::dem {
 
 struct BulkMeasureSpec {
-  bool region = false;          ///< solid fraction and coordination requested
-  Vec3 region_lo, region_hi;    ///< m
-  double contact_gap = 0.0;     ///< m
-  bool heap = false;            ///< heap fit requested
+  bool region = false;        ///< solid fraction and coordination requested
+  Vec3 region_lo, region_hi;  ///< m
+  double contact_gap = 0.0;   ///< m
+  bool heap = false;          ///< heap fit requested
   HeapSpec heap_spec;
   bool any() const { return region || heap; }
 };

@@ -79,11 +79,12 @@ struct PairParams {
   double interaction_gap = 0.0;   ///< largest gap (m) at which the contact still acts (0: touching only)
 
   // Derived (finalize_pair).
-  double hertz_k = 0.0;       ///< (4/3) E* (Pa): f = hertz_k sqrt(R* delta) delta
-  double sn_coef = 0.0;       ///< 2 E* (Pa): Sn = sn_coef sqrt(R* delta)
-  double st_coef = 0.0;       ///< 8 G* (Pa): St = st_coef sqrt(R* delta)
-  double damp_coef = 0.0;     ///< the damping law's c >= 0: gamma = damp_coef sqrt(S m*) (-2 sqrt(5/6) beta for Hertz-Mindlin)
-  double st_sn_sqrt = 0.0;    ///< sqrt(St / Sn) = sqrt(4 G* / E*), so gamma_t = gamma_n st_sn_sqrt
+  double hertz_k = 0.0;  ///< (4/3) E* (Pa): f = hertz_k sqrt(R* delta) delta
+  double sn_coef = 0.0;  ///< 2 E* (Pa): Sn = sn_coef sqrt(R* delta)
+  double st_coef = 0.0;  ///< 8 G* (Pa): St = st_coef sqrt(R* delta)
+  double damp_coef =
+      0.0;  ///< the damping law's c >= 0: gamma = damp_coef sqrt(S m*) (-2 sqrt(5/6) beta for Hertz-Mindlin)
+  double st_sn_sqrt = 0.0;  ///< sqrt(St / Sn) = sqrt(4 G* / E*), so gamma_t = gamma_n st_sn_sqrt
 
   // ---- dem-models: parameters of further models (policies in tdk/dem/models/policies.hpp) ----
   models::LinearParams linear;  ///< kLinear: kn, kt, ...; its damping is taken from `damp_coef`
@@ -127,16 +128,16 @@ struct HertzNormal {
   static double interaction_gap(const PairParams&) { return 0.0; }
   static bool touching(const PairParams&, double delta, double, const double*) { return delta > 0.0; }
   static NormalOut eval(const PairParams& p, const NormalIn& in, double*) {
-    const double a = std::sqrt(in.r_eff * in.delta);  // contact radius, a = sqrt(R* delta)
-    const double sn = p.sn_coef * a;                    // Sn = 2 E* sqrt(R* delta)
+    const double a = std::sqrt(in.r_eff * in.delta);               // contact radius, a = sqrt(R* delta)
+    const double sn = p.sn_coef * a;                               // Sn = 2 E* sqrt(R* delta)
     const double gn = models::dashpot(p.damp_coef, sn, in.m_eff);  // 2 sqrt(5/6) |beta| sqrt(Sn m*)
     NormalOut o;
-    o.fn_elastic = p.hertz_k * a * in.delta;           // (4/3) E* sqrt(R*) delta^(3/2)
+    o.fn_elastic = p.hertz_k * a * in.delta;  // (4/3) E* sqrt(R*) delta^(3/2)
     o.fn = o.fn_elastic + gn * in.delta_dot;
-    o.kt = p.st_coef * a;                               // St = 8 G* sqrt(R* delta)
-    o.ct = gn * p.st_sn_sqrt;                           // 2 sqrt(5/6) |beta| sqrt(St m*)
+    o.kt = p.st_coef * a;      // St = 8 G* sqrt(R* delta)
+    o.ct = gn * p.st_sn_sqrt;  // 2 sqrt(5/6) |beta| sqrt(St m*)
     o.mu_load = std::fabs(o.fn);
-    o.kn = sn;                                          // dF/d(delta) = 2 E* sqrt(R* delta)
+    o.kn = sn;  // dF/d(delta) = 2 E* sqrt(R* delta)
     return o;
   }
   /// Elastic energy of the Hertz spring, (8/15) E* sqrt(R*) delta^(5/2) = (2/5) f delta (J).
@@ -149,14 +150,14 @@ struct HertzNormal {
 
 /// What the kernel tells a rolling model.
 struct RollingIn {
-  Vec3 n;             ///< contact normal (unit, j to i)
-  Vec3 w_rel;         ///< relative angular velocity w_i - w_j (rad/s)
-  double fn_elastic;  ///< elastic normal force (N)
-  double r_eff;       ///< effective radius (m)
-  double dt;          ///< time step (s)
-  double kn;          ///< tangent normal stiffness (N/m), from the normal model
-  double i_roll;      ///< rolling inertia (kg m^2): 5.6 m* R*^2 between spheres (exact for equal
-                      ///< spheres, Ai et al. 2011 eq. 20), 1.4 m R^2 against a wall
+  Vec3 n;                   ///< contact normal (unit, j to i)
+  Vec3 w_rel;               ///< relative angular velocity w_i - w_j (rad/s)
+  double fn_elastic;        ///< elastic normal force (N)
+  double r_eff;             ///< effective radius (m)
+  double dt;                ///< time step (s)
+  double kn;                ///< tangent normal stiffness (N/m), from the normal model
+  double i_roll;            ///< rolling inertia (kg m^2): 5.6 m* R*^2 between spheres (exact for equal
+                            ///< spheres, Ai et al. 2011 eq. 20), 1.4 m R^2 against a wall
   bool whole_spin = false;  ///< CDT divides by |w_rel| instead of |w_perp| (Conventions::kLiggghts)
 };
 
@@ -185,14 +186,14 @@ struct CdtRolling {
 
 /// Geometry and kinematics of one contact, as the kernel computes them.
 struct ContactIn {
-  Vec3 n;          ///< unit normal from j to i
-  double delta;    ///< overlap (m)
-  double r_i;      ///< lever arm from i's centre to the contact point (m)
-  double r_j;      ///< the same for j (m); 0 for a wall (its contact point moves with v_j)
-  double r_eff;    ///< effective radius (m)
-  double m_eff;    ///< effective mass (kg)
-  Vec3 v_rel;      ///< v_i - v_j at the centres (m/s)
-  Vec3 w_i, w_j;   ///< angular velocities (rad/s); w_j = 0 for a translating wall
+  Vec3 n;         ///< unit normal from j to i
+  double delta;   ///< overlap (m)
+  double r_i;     ///< lever arm from i's centre to the contact point (m)
+  double r_j;     ///< the same for j (m); 0 for a wall (its contact point moves with v_j)
+  double r_eff;   ///< effective radius (m)
+  double m_eff;   ///< effective mass (kg)
+  Vec3 v_rel;     ///< v_i - v_j at the centres (m/s)
+  Vec3 w_i, w_j;  ///< angular velocities (rad/s); w_j = 0 for a translating wall
 };
 
 /// Forces of one contact: on i (f, t_i) and the torque on j (t_j); j's force is -f.
@@ -207,7 +208,8 @@ struct ContactOut {
 /// mu * load with the history rescaled to the capped force), and rolling torque.
 /// `shear` (m) is the tangential displacement of i relative to j; `aux` the model's history.
 template <class Normal, class Rolling>
-[[gnu::always_inline]] inline ContactOut contact_forces(const PairParams& p, const ContactIn& c, double dt, Vec3& shear, double* aux) {
+[[gnu::always_inline]] inline ContactOut contact_forces(const PairParams& p, const ContactIn& c, double dt, Vec3& shear,
+                                                        double* aux) {
   // Lever arms from the centres to the contact point: r (tdk), or r - delta/2, the middle of the
   // overlap, for spheres and walls alike (LIGGGHTS surface_model_default.h). A wall has none.
   const bool peer = p.conventions == Conventions::kLiggghts;

@@ -29,10 +29,10 @@ void compute_forces(const Model& model, State& s, int threads = 1);
 
 /// Energies (J) and contact counts of the current state.
 struct Measures {
-  double kinetic = 0.0;      ///< translational, sum m v^2 / 2
-  double rotational = 0.0;   ///< sum I w^2 / 2
-  double potential = 0.0;    ///< gravitational, -sum m g.x
-  double elastic = 0.0;      ///< stored in the normal springs of touching contacts
+  double kinetic = 0.0;     ///< translational, sum m v^2 / 2
+  double rotational = 0.0;  ///< sum I w^2 / 2
+  double potential = 0.0;   ///< gravitational, -sum m g.x
+  double elastic = 0.0;     ///< stored in the normal springs of touching contacts
   double total() const { return kinetic + rotational + potential + elastic; }
   long particle_contacts = 0;  ///< touching particle pairs
   long wall_contacts = 0;      ///< touching particle-wall pairs
@@ -42,8 +42,8 @@ Measures measure(const Model& model, const State& s);
 
 /// Particle-particle contacts for output (force chains), in the current order.
 struct ContactRecord {
-  std::uint32_t i, j;   ///< particle indices
-  Vec3 force;           ///< force on i (N)
+  std::uint32_t i, j;  ///< particle indices
+  Vec3 force;          ///< force on i (N)
 };
 std::vector<ContactRecord> contact_list(const Model& model, const State& s);
 
@@ -57,9 +57,9 @@ double bytes_per_particle(const State& s);
 /// Time-step checks: dt against the Rayleigh time of the smallest particle, and the number of
 /// steps in a Hertz collision at `impact_speed` (m/s).
 struct TimeStepCheck {
-  double rayleigh_s = 0.0;        ///< smallest Rayleigh time (s)
-  double fraction = 0.0;          ///< dt / rayleigh_s
-  double hertz_s = 0.0;           ///< shortest Hertz collision time among particle pairs at impact_speed (s)
+  double rayleigh_s = 0.0;  ///< smallest Rayleigh time (s)
+  double fraction = 0.0;    ///< dt / rayleigh_s
+  double hertz_s = 0.0;     ///< shortest Hertz collision time among particle pairs at impact_speed (s)
   double steps_per_collision = 0.0;
 };
 TimeStepCheck check_time_step(const Model& model, const State& s, double impact_speed);

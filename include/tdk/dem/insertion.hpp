@@ -23,25 +23,49 @@ namespace tdk::dem {
 struct SizeDistribution {
   enum class Kind { kConstant, kUniform, kNormal, kLognormal, kDiscrete };
   Kind kind = Kind::kConstant;
-  double radius = 0.0;     ///< kConstant: the radius; kNormal: mean; kLognormal: median (m)
-  double sd = 0.0;         ///< kNormal: standard deviation (m); kLognormal: sigma of ln r (-)
-  double min = 0.0;        ///< kUniform, kNormal, kLognormal: lower bound (m), > 0
-  double max = 0.0;        ///< upper bound (m); the normal and lognormal are truncated to [min, max]
+  double radius = 0.0;          ///< kConstant: the radius; kNormal: mean; kLognormal: median (m)
+  double sd = 0.0;              ///< kNormal: standard deviation (m); kLognormal: sigma of ln r (-)
+  double min = 0.0;             ///< kUniform, kNormal, kLognormal: lower bound (m), > 0
+  double max = 0.0;             ///< upper bound (m); the normal and lognormal are truncated to [min, max]
   std::vector<double> radii;    ///< kDiscrete: the radii (m)
   std::vector<double> weights;  ///< kDiscrete: number fractions (any positive scale)
 
-  static SizeDistribution constant(double r) { SizeDistribution d; d.radius = r; return d; }
+  static SizeDistribution constant(double r) {
+    SizeDistribution d;
+    d.radius = r;
+    return d;
+  }
   static SizeDistribution uniform(double lo, double hi) {
-    SizeDistribution d; d.kind = Kind::kUniform; d.min = lo; d.max = hi; return d;
+    SizeDistribution d;
+    d.kind = Kind::kUniform;
+    d.min = lo;
+    d.max = hi;
+    return d;
   }
   static SizeDistribution normal(double mean, double sd, double lo, double hi) {
-    SizeDistribution d; d.kind = Kind::kNormal; d.radius = mean; d.sd = sd; d.min = lo; d.max = hi; return d;
+    SizeDistribution d;
+    d.kind = Kind::kNormal;
+    d.radius = mean;
+    d.sd = sd;
+    d.min = lo;
+    d.max = hi;
+    return d;
   }
   static SizeDistribution lognormal(double median, double sigma_ln, double lo, double hi) {
-    SizeDistribution d; d.kind = Kind::kLognormal; d.radius = median; d.sd = sigma_ln; d.min = lo; d.max = hi; return d;
+    SizeDistribution d;
+    d.kind = Kind::kLognormal;
+    d.radius = median;
+    d.sd = sigma_ln;
+    d.min = lo;
+    d.max = hi;
+    return d;
   }
   static SizeDistribution discrete(std::vector<double> radii, std::vector<double> weights) {
-    SizeDistribution d; d.kind = Kind::kDiscrete; d.radii = std::move(radii); d.weights = std::move(weights); return d;
+    SizeDistribution d;
+    d.kind = Kind::kDiscrete;
+    d.radii = std::move(radii);
+    d.weights = std::move(weights);
+    return d;
   }
 
   /// Problems with the definition (empty when valid), each naming the field.
@@ -61,7 +85,7 @@ class InsertionRng {
  public:
   explicit InsertionRng(std::uint64_t seed) : g_(seed) {}
   double uniform() { return static_cast<double>(g_() >> 11) * 0x1.0p-53; }  ///< [0, 1)
-  double normal();                                                         ///< N(0, 1), Box–Muller
+  double normal();                                                          ///< N(0, 1), Box–Muller
   double radius(const SizeDistribution& d);
   int pick(const std::vector<double>& weights);  ///< index drawn by weight
 
@@ -76,33 +100,48 @@ class InsertionRng {
 struct Region {
   enum class Kind { kBox, kCylinder, kMesh };
   Kind kind = Kind::kBox;
-  Vec3 lo, hi;               ///< box corners (m)
-  Vec3 base;                 ///< cylinder base centre (m)
-  Vec3 axis{0, 0, 1};        ///< cylinder axis (unit)
-  double radius = 0.0;       ///< cylinder radius (m)
-  double height = 0.0;       ///< cylinder height (m)
+  Vec3 lo, hi;                         ///< box corners (m)
+  Vec3 base;                           ///< cylinder base centre (m)
+  Vec3 axis{0, 0, 1};                  ///< cylinder axis (unit)
+  double radius = 0.0;                 ///< cylinder radius (m)
+  double height = 0.0;                 ///< cylinder height (m)
   const TriangleMesh* mesh = nullptr;  ///< closed mesh (not owned)
 
-  static Region box(const Vec3& lo, const Vec3& hi) { Region g; g.lo = lo; g.hi = hi; return g; }
-  static Region cylinder(const Vec3& base, const Vec3& axis, double radius, double height) {
-    Region g; g.kind = Kind::kCylinder; g.base = base; g.axis = (1.0 / norm(axis)) * axis; g.radius = radius; g.height = height;
+  static Region box(const Vec3& lo, const Vec3& hi) {
+    Region g;
+    g.lo = lo;
+    g.hi = hi;
     return g;
   }
-  static Region closed_mesh(const TriangleMesh* m) { Region g; g.kind = Kind::kMesh; g.mesh = m; return g; }
+  static Region cylinder(const Vec3& base, const Vec3& axis, double radius, double height) {
+    Region g;
+    g.kind = Kind::kCylinder;
+    g.base = base;
+    g.axis = (1.0 / norm(axis)) * axis;
+    g.radius = radius;
+    g.height = height;
+    return g;
+  }
+  static Region closed_mesh(const TriangleMesh* m) {
+    Region g;
+    g.kind = Kind::kMesh;
+    g.mesh = m;
+    return g;
+  }
 
-  double volume() const;                          ///< m^3
-  void bounds(Vec3& lo, Vec3& hi) const;          ///< axis-aligned bounds (m)
+  double volume() const;                  ///< m^3
+  void bounds(Vec3& lo, Vec3& hi) const;  ///< axis-aligned bounds (m)
 };
 
 struct FillSpec {
   Region region;
   SizeDistribution sizes;
   MaterialMix mix;
-  long count = 0;               ///< target number of particles (> 0), or
-  double solid_fraction = 0.0;  ///< target solid fraction in (0, 1) when count == 0
+  long count = 0;                    ///< target number of particles (> 0), or
+  double solid_fraction = 0.0;       ///< target solid fraction in (0, 1) when count == 0
   int attempts_per_particle = 2000;  ///< tries before the fill gives up
   std::uint64_t seed = 1;
-  Vec3 velocity;                ///< initial velocity of every particle (m/s)
+  Vec3 velocity;  ///< initial velocity of every particle (m/s)
 };
 
 struct FillResult {

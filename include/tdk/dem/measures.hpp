@@ -14,9 +14,9 @@
 namespace tdk::dem {
 
 struct BulkMeasures {
-  nlohmann::json json;                 ///< summary.json "measures"
-  std::string text;                    ///< lines for the human summary
-  std::optional<Table> heap_table;     ///< heap_profile.csv
+  nlohmann::json json;                      ///< summary.json "measures"
+  std::string text;                         ///< lines for the human summary
+  std::optional<Table> heap_table;          ///< heap_profile.csv
   std::optional<plot::Figure> heap_figure;  ///< heap.svg
 };
 

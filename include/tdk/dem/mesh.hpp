@@ -22,9 +22,9 @@ inline Vec3 to_vec3(const Eigen::Vector3d& a) { return {a.x(), a.y(), a.z()}; }
 /// A triangle mesh with welded vertices. Triangles are counter-clockwise seen from outside when the
 /// mesh is closed and consistently oriented.
 struct TriangleMesh {
-  std::string name;                          ///< for messages (file name or study key)
-  std::vector<Eigen::Vector3d> vertices;     ///< m
-  std::vector<std::array<int, 3>> triangles; ///< vertex indices
+  std::string name;                           ///< for messages (file name or study key)
+  std::vector<Eigen::Vector3d> vertices;      ///< m
+  std::vector<std::array<int, 3>> triangles;  ///< vertex indices
 };
 
 /// Edges and adjacency, built once per mesh by `build_topology`.
@@ -48,9 +48,9 @@ int weld_vertices(TriangleMesh& mesh, double tolerance = 0.0);
 /// consistently oriented 2-manifold).
 struct ClosedCheck {
   bool closed = true;
-  int boundary_edges = 0;       ///< used by one triangle only (holes)
-  int non_manifold_edges = 0;   ///< used by three or more
-  int misoriented_edges = 0;    ///< two triangles traverse the edge in the same direction
+  int boundary_edges = 0;      ///< used by one triangle only (holes)
+  int non_manifold_edges = 0;  ///< used by three or more
+  int misoriented_edges = 0;   ///< two triangles traverse the edge in the same direction
   Eigen::Vector3d first_bad_edge_midpoint = Eigen::Vector3d::Zero();  ///< m, for messages
   std::string message() const;  ///< "3 boundary edges (holes), first at (x, y, z) mm" etc.
 };
@@ -85,11 +85,11 @@ ClosestPoint closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Ve
 /// One sphere–mesh contact, counted once whatever number of triangles share its feature.
 struct MeshContact {
   Feature feature = Feature::kFace;
-  int index = 0;                 ///< triangle, edge or vertex index, by `feature`
-  int triangle = 0;              ///< a triangle that owns the feature (for its normal, material, ...)
-  Eigen::Vector3d point;         ///< contact point on the mesh (m)
-  Eigen::Vector3d normal;        ///< unit, from the mesh towards the sphere centre
-  double overlap = 0.0;          ///< radius - distance (m), > 0
+  int index = 0;           ///< triangle, edge or vertex index, by `feature`
+  int triangle = 0;        ///< a triangle that owns the feature (for its normal, material, ...)
+  Eigen::Vector3d point;   ///< contact point on the mesh (m)
+  Eigen::Vector3d normal;  ///< unit, from the mesh towards the sphere centre
+  double overlap = 0.0;    ///< radius - distance (m), > 0
   /// A key unique within the mesh for the contact history: feature in the top 2 bits, index below.
   std::uint32_t key() const { return (static_cast<std::uint32_t>(feature) << 30) | static_cast<std::uint32_t>(index); }
 };
@@ -107,7 +107,7 @@ class MeshIndex {
   Eigen::Vector3d lo_;
   double cell_ = 1.0;
   std::array<int, 3> dims_{1, 1, 1};
-  std::vector<int> start_;    // CSR: triangles of cell k are ids_[start_[k] .. start_[k+1])
+  std::vector<int> start_;  // CSR: triangles of cell k are ids_[start_[k] .. start_[k+1])
   std::vector<int> ids_;
   std::vector<Eigen::Vector3d> tri_lo_, tri_hi_;
 };
@@ -121,8 +121,7 @@ class MeshIndex {
 /// convex edge or corner once, and a concave corner once per face.
 /// `scratch` avoids allocation in loops. Output sorted by key, so it is deterministic.
 void sphere_mesh_contacts(const TriangleMesh& mesh, const MeshTopology& topo, const MeshIndex& index,
-                          const Eigen::Vector3d& p, double r, std::vector<MeshContact>& out,
-                          std::vector<int>& scratch);
+                          const Eigen::Vector3d& p, double r, std::vector<MeshContact>& out, std::vector<int>& scratch);
 /// The same contacts from a given list of candidate triangles (ascending ids, no repeats) that holds
 /// every triangle closer to p than r: the output is then the same, bit for bit, as the indexed query's
 /// (mesh_wall.cpp keeps such lists between rebuilds).

@@ -24,16 +24,16 @@ struct Pose {
 
 /// One row of a motion table.
 struct MotionRow {
-  double t = 0.0;                                       ///< s, strictly increasing
-  Eigen::Vector3d translation = Eigen::Vector3d::Zero(); ///< m
-  double angle = 0.0;                                   ///< rad, about MotionTable::axis
+  double t = 0.0;                                         ///< s, strictly increasing
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< m
+  double angle = 0.0;                                     ///< rad, about MotionTable::axis
 };
 
 /// One segment of a motion programme.
 struct MotionSegment {
-  double duration = 0.0;                                   ///< s, > 0
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< m/s
-  Eigen::Vector3d omega = Eigen::Vector3d::Zero();         ///< rad/s, world frame
+  double duration = 0.0;                               ///< s, > 0
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s
+  Eigen::Vector3d omega = Eigen::Vector3d::Zero();     ///< rad/s, world frame
 };
 
 /// A prescribed motion: none (fixed), a table or a programme. Immutable once built.
@@ -84,7 +84,10 @@ struct WallLoad {
     force += f;
     torque += (x - reference).cross(f);
   }
-  void clear() { force.setZero(); torque.setZero(); }
+  void clear() {
+    force.setZero();
+    torque.setZero();
+  }
 };
 
 }  // namespace tdk::dem

@@ -44,9 +44,9 @@ MeshWall make_mesh_wall(std::string name, TriangleMesh mesh, PrescribedMotion mo
 
 /// History of one particle–mesh contact.
 struct MeshContactHistory {
-  Vec3 normal;      ///< world normal at the last step (unit)
-  Vec3 shear;       ///< tangential displacement (m)
-  ContactAux aux;   ///< model history
+  Vec3 normal;     ///< world normal at the last step (unit)
+  Vec3 shear;      ///< tangential displacement (m)
+  ContactAux aux;  ///< model history
 };
 
 /// The mesh pass's broad phase, a cache beside the state (never in checkpoints; an empty one is
@@ -80,10 +80,10 @@ struct MeshBroadPhase {
 /// The mutable part: histories and the load on each mesh at the last force pass.
 struct MeshWallState {
   std::unordered_map<std::uint64_t, std::vector<MeshContactHistory>> history;  ///< key: id << 16 | mesh
-  std::vector<Vec3> force;   ///< N, on each mesh
-  std::vector<Vec3> torque;  ///< N m, about the mesh's moving pivot
-  long contacts = 0;         ///< particle–mesh contacts at the last pass
-  MeshBroadPhase broad;      ///< candidate triangles per particle and mesh (a cache)
+  std::vector<Vec3> force;                                                     ///< N, on each mesh
+  std::vector<Vec3> torque;                                                    ///< N m, about the mesh's moving pivot
+  long contacts = 0;     ///< particle–mesh contacts at the last pass
+  MeshBroadPhase broad;  ///< candidate triangles per particle and mesh (a cache)
 };
 
 /// Particles per chunk of the mesh pass (a constant, never the thread count: it fixes the order in

@@ -17,20 +17,20 @@ namespace tdk::dem {
 /// A bulk material. SI.
 struct Material {
   std::string name;
-  double density = 1500.0;        ///< kg/m^3, > 0
-  double youngs_modulus = 5e6;    ///< Pa, > 0
-  double poisson_ratio = 0.3;     ///< in [0, 0.5)
+  double density = 1500.0;      ///< kg/m^3, > 0
+  double youngs_modulus = 5e6;  ///< Pa, > 0
+  double poisson_ratio = 0.3;   ///< in [0, 0.5)
 };
 
 /// Prescribed motion of a plane wall: x(t) = x0 + velocity * clamp(t, start, stop) - velocity * start
 /// + amplitude * sin(2 pi f t), a translation; or, when `prescribed` is not fixed, a translation and
 /// rotation by a table or a programme (mesh_motion.hpp, as for meshes) in place of the above.
 struct WallMotion {
-  Vec3 velocity;               ///< constant velocity while moving (m/s)
-  double start_s = 0.0;        ///< constant motion starts (s)
+  Vec3 velocity;                                            ///< constant velocity while moving (m/s)
+  double start_s = 0.0;                                     ///< constant motion starts (s)
   double stop_s = std::numeric_limits<double>::infinity();  ///< and stops (s)
-  Vec3 amplitude;              ///< oscillation amplitude (m), zero for none
-  double frequency_hz = 0.0;   ///< oscillation frequency (Hz)
+  Vec3 amplitude;                                           ///< oscillation amplitude (m), zero for none
+  double frequency_hz = 0.0;                                ///< oscillation frequency (Hz)
   /// Translation and rotation (dem-walls). When not fixed it replaces the members above: the plane's
   /// point and normal are carried by the pose (the normal turns with it), the wall's velocity at a
   /// contact point is v + omega x (x - pivot), and torques are taken about the moving pivot,
@@ -46,9 +46,9 @@ struct WallMotion {
 /// An infinite plane; particles live on the side its normal points to.
 struct PlaneWall {
   std::string name;
-  Vec3 point;       ///< a point of the plane at t = 0 (m); torques are taken about it (moving with the wall)
-  Vec3 normal;      ///< unit normal into the particle side
-  int material = 0; ///< index into Model::materials
+  Vec3 point;        ///< a point of the plane at t = 0 (m); torques are taken about it (moving with the wall)
+  Vec3 normal;       ///< unit normal into the particle side
+  int material = 0;  ///< index into Model::materials
   WallMotion motion;
 };
 
@@ -63,17 +63,17 @@ PlaneNow plane_at(const PlaneWall& w, double t);
 
 struct Model {
   std::vector<Material> materials;
-  std::vector<PairParams> pairs;  ///< materials.size()^2, symmetric; pair(a, b)
-  std::vector<PlaneWall> walls;   ///< at most 32
-  std::vector<MeshWall> meshes;   ///< triangle-mesh walls (dem-models: mesh_wall.hpp)
-  Vec3 gravity{0.0, 0.0, -9.81};  ///< m/s^2
-  double dt = 1e-6;               ///< time step (s)
-  double skin = 3e-4;             ///< neighbour-list skin (m), > 0
-  Vec3 domain_lo, domain_hi;      ///< box of the cell grid (m); particles outside are binned at its faces
+  std::vector<PairParams> pairs;             ///< materials.size()^2, symmetric; pair(a, b)
+  std::vector<PlaneWall> walls;              ///< at most 32
+  std::vector<MeshWall> meshes;              ///< triangle-mesh walls (dem-models: mesh_wall.hpp)
+  Vec3 gravity{0.0, 0.0, -9.81};             ///< m/s^2
+  double dt = 1e-6;                          ///< time step (s)
+  double skin = 3e-4;                        ///< neighbour-list skin (m), > 0
+  Vec3 domain_lo, domain_hi;                 ///< box of the cell grid (m); particles outside are binned at its faces
   ModelCombo combo = ModelCombo::kHertzCdt;  ///< the kernel instance (set by finalize_model)
-  double max_gap = 0.0;           ///< largest interaction_gap of any pair (m)
-  bool uses_aux = false;          ///< some pair's model keeps ContactAux history (set by finalize_model)
-  BondedModel bonded;             ///< bond materials, held particles, loads (bonded.hpp)
+  double max_gap = 0.0;                      ///< largest interaction_gap of any pair (m)
+  bool uses_aux = false;                     ///< some pair's model keeps ContactAux history (set by finalize_model)
+  BondedModel bonded;                        ///< bond materials, held particles, loads (bonded.hpp)
 
   const PairParams& pair(int a, int b) const {
     return pairs[static_cast<std::size_t>(a) * materials.size() + static_cast<std::size_t>(b)];

@@ -23,8 +23,8 @@ nlohmann::json run_json(const DemSpec& spec, const State& s, const Summary& sum,
 void add_bond_json(nlohmann::json& j, const Model& model, const State& s, const DemSeries& ser);
 /// The human summary and the report section of a finished (or interrupted) run; `r.json` is the
 /// run's summary (run_json, add_bond_json).
-void describe_run(report::StudyResult& r, const DemSpec& spec, const State& s, const Summary& sum,
-                  const DemSeries& ser, const BulkMeasures& bulk, bool bonded);
+void describe_run(report::StudyResult& r, const DemSpec& spec, const State& s, const Summary& sum, const DemSeries& ser,
+                  const BulkMeasures& bulk, bool bonded);
 /// energy.svg, contacts.svg, mesh_loads.svg, heap_profile.csv, heap.svg, held.svg, bonds.svg (PNG
 /// beside each SVG with `png`).
 void write_run_files(io::OutputDir& out, bool png, const Model& model, const State& s, const DemSeries& ser,

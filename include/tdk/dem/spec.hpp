@@ -15,17 +15,17 @@ namespace tdk::dem {
 struct DemSpec {
   Model model;
   std::vector<ParticleInit> particles;
-  std::vector<BondInit> bonds;    ///< bonds by index into `particles`
-  double duration = 0.1;          ///< simulated time (s)
-  double output_interval = 0.01;  ///< between VTP frames (s); 0: first and last only
-  double record_interval = 1e-3;  ///< between time-series rows (s)
-  long checkpoint_every = 0;      ///< steps between checkpoints (0: at the end and on interrupt only)
-  bool write_contacts = true;     ///< contact (force-chain) .vtp beside each frame
-  bool vtk_binary = false;        ///< frames as binary appended VTP (about a third of the ASCII size)
-  bool vtk_unstructured = false;  ///< frames as .vtu (UnstructuredGrid, ASCII): what meshio reads
+  std::vector<BondInit> bonds;         ///< bonds by index into `particles`
+  double duration = 0.1;               ///< simulated time (s)
+  double output_interval = 0.01;       ///< between VTP frames (s); 0: first and last only
+  double record_interval = 1e-3;       ///< between time-series rows (s)
+  long checkpoint_every = 0;           ///< steps between checkpoints (0: at the end and on interrupt only)
+  bool write_contacts = true;          ///< contact (force-chain) .vtp beside each frame
+  bool vtk_binary = false;             ///< frames as binary appended VTP (about a third of the ASCII size)
+  bool vtk_unstructured = false;       ///< frames as .vtu (UnstructuredGrid, ASCII): what meshio reads
   bool allow_large_time_step = false;  ///< run even when dt exceeds the Rayleigh time
-  double impact_speed = 1.0;      ///< speed for the Hertz collision-time check (m/s)
-  std::uint64_t seed = 1;         ///< for lattice jitter
+  double impact_speed = 1.0;           ///< speed for the Hertz collision-time check (m/s)
+  std::uint64_t seed = 1;              ///< for lattice jitter
 };
 
 /// Reads a material pair's contact-model keys from `s` into `p` (normal, rolling, damping,

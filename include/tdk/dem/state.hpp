@@ -32,11 +32,11 @@ struct ParticleInit {
 };
 
 struct NeighborList {
-  std::vector<std::uint32_t> row;    ///< N + 1 offsets into j/w/shear
-  std::vector<std::uint32_t> j;      ///< neighbour index (> i)
-  std::vector<std::uint32_t> w;      ///< force-buffer slot that receives j's share
-  std::vector<Vec3> shear;           ///< tangential displacement history of each entry (m)
-  std::vector<ContactAux> aux;       ///< model history; empty unless a model uses it
+  std::vector<std::uint32_t> row;        ///< N + 1 offsets into j/w/shear
+  std::vector<std::uint32_t> j;          ///< neighbour index (> i)
+  std::vector<std::uint32_t> w;          ///< force-buffer slot that receives j's share
+  std::vector<Vec3> shear;               ///< tangential displacement history of each entry (m)
+  std::vector<ContactAux> aux;           ///< model history; empty unless a model uses it
   std::vector<std::uint32_t> ovf_begin;  ///< per block: first overflow slot (blocks + 1 entries)
   std::vector<std::uint32_t> ovf_row;    ///< N + 1 offsets into ovf_slot
   std::vector<std::uint32_t> ovf_slot;   ///< overflow slots that add into each particle, block order
@@ -50,21 +50,21 @@ struct NeighborList {
 
 struct State {
   // Particles, in the current (spatially sorted) order.
-  std::vector<Vec3> x, v, w;            ///< position (m), velocity (m/s), angular velocity (rad/s)
+  std::vector<Vec3> x, v, w;               ///< position (m), velocity (m/s), angular velocity (rad/s)
   std::vector<double> r, m, inv_m, inv_i;  ///< radius (m), mass (kg), 1/m, 1/I (1/(kg m^2))
-  std::vector<std::uint16_t> type;      ///< material index
-  std::vector<std::uint32_t> id;        ///< creation index (stable through re-sorting)
+  std::vector<std::uint16_t> type;         ///< material index
+  std::vector<std::uint32_t> id;           ///< creation index (stable through re-sorting)
   // Force and torque buffers: slots [0, N) belong to the particles, the rest are overflow slots.
   std::vector<Vec3> f, t;
   // Wall contacts: tangential history per (particle, wall), index p * walls + k.
   std::vector<Vec3> wall_shear;
-  std::vector<ContactAux> wall_aux;            ///< model history per (particle, wall); empty unless used
+  std::vector<ContactAux> wall_aux;           ///< model history per (particle, wall); empty unless used
   std::vector<Vec3> wall_force, wall_torque;  ///< load on each wall (N, N m), about its moving point
   NeighborList nl;
   BondState bonds;           ///< parallel bonds by particle id (bonded.hpp)
   MeshWallState mesh_walls;  ///< triangle-mesh contact history and loads (in checkpoints since format 02)
-  long step = 0;        ///< steps taken; time = step * dt
-  double r_max = 0.0;   ///< largest radius (m)
+  long step = 0;             ///< steps taken; time = step * dt
+  double r_max = 0.0;        ///< largest radius (m)
 
   std::size_t size() const { return x.size(); }
 };

@@ -16,11 +16,11 @@ const char* to_string(DesignKind k);
 
 struct Design {
   DesignKind kind = DesignKind::kFactorial;
-  std::string name;                 ///< "L9(3^4)", "2^(4-1) D=ABC", "Box-Behnken k=3", "CCD circumscribed k=3"
-  Eigen::MatrixXd coded;            ///< runs × columns, standard order
-  std::vector<int> levels;          ///< levels of each column (OA: s; others: distinct coded values)
-  std::vector<std::string> notes;   ///< construction, alias structure, alpha, ...
-  double alpha = 0;                 ///< CCD axial distance in coded units (0 otherwise)
+  std::string name;                ///< "L9(3^4)", "2^(4-1) D=ABC", "Box-Behnken k=3", "CCD circumscribed k=3"
+  Eigen::MatrixXd coded;           ///< runs × columns, standard order
+  std::vector<int> levels;         ///< levels of each column (OA: s; others: distinct coded values)
+  std::vector<std::string> notes;  ///< construction, alias structure, alpha, ...
+  double alpha = 0;                ///< CCD axial distance in coded units (0 otherwise)
   int centre_points = 0;
   int rows() const { return static_cast<int>(coded.rows()); }
   int cols() const { return static_cast<int>(coded.cols()); }

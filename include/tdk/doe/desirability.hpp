@@ -18,12 +18,12 @@ const char* to_string(Goal g);
 struct ResponseGoal {
   std::string response;
   Goal goal = Goal::kMaximize;
-  double lower = 0;          ///< d = 0 at or below (maximise, target), or the range's low end
-  double upper = 0;          ///< d = 1 at or above (maximise), d = 0 above (minimise, target)
-  double target = 0;         ///< the target (kTarget only)
-  double weight = 1;         ///< shape exponent (weight_low for a target)
-  double weight_high = 1;    ///< shape exponent above the target (kTarget)
-  int importance = 3;        ///< 1 (+) to 5 (+++++), Design-Expert's scale
+  double lower = 0;        ///< d = 0 at or below (maximise, target), or the range's low end
+  double upper = 0;        ///< d = 1 at or above (maximise), d = 0 above (minimise, target)
+  double target = 0;       ///< the target (kTarget only)
+  double weight = 1;       ///< shape exponent (weight_low for a target)
+  double weight_high = 1;  ///< shape exponent above the target (kTarget)
+  int importance = 3;      ///< 1 (+) to 5 (+++++), Design-Expert's scale
 };
 
 /// d_i of one response value (Derringer & Suich 1980, eqs. for one- and two-sided transformations).
@@ -38,9 +38,9 @@ struct OptimizeOptions {
 
 struct Optimum {
   std::vector<double> x_coded;
-  double desirability = 0;      ///< overall D
-  std::vector<double> y;        ///< predicted responses, in goal order
-  std::vector<double> d;        ///< each desirability
+  double desirability = 0;  ///< overall D
+  std::vector<double> y;    ///< predicted responses, in goal order
+  std::vector<double> d;    ///< each desirability
   int starts = 0, evaluations = 0;
 };
 

@@ -8,7 +8,6 @@
 
 namespace tdk::doe {
 
-
 /// Main-effect plot of a range analysis: level mean k_i against level, one line per factor.
 std::string main_effects_svg(const doe::RangeResult& r, const AnalyzeSpec& s, const std::string& title,
                              const std::string& ylabel);

@@ -23,18 +23,18 @@ double sn_ratio(SnType type, const std::vector<double>& y);
 
 struct FactorRange {
   std::string factor;
-  std::vector<double> level_values;  ///< the level labels as in the data (1, 2, 3)
-  std::vector<double> sum;           ///< K_i, sum of the responses at level i
-  std::vector<double> k;             ///< k_i, mean at level i
-  double R = 0;                      ///< range, max k − min k
-  int rank = 0;                      ///< 1 = largest R
+  std::vector<double> level_values;       ///< the level labels as in the data (1, 2, 3)
+  std::vector<double> sum;                ///< K_i, sum of the responses at level i
+  std::vector<double> k;                  ///< k_i, mean at level i
+  double R = 0;                           ///< range, max k − min k
+  int rank = 0;                           ///< 1 = largest R
   int best_larger = 0, best_smaller = 0;  ///< index into level_values
 };
 
 struct RangeResult {
   std::string response;
   std::vector<FactorRange> factors;
-  std::vector<std::string> order;  ///< factor names by decreasing R
+  std::vector<std::string> order;         ///< factor names by decreasing R
   std::string best_larger, best_smaller;  ///< e.g. "A1B1C3D1" (level numbers 1..s, values ascending)
   double mean = 0;
   std::vector<AnovaRow> anova;  ///< each factor, [pooled] Error, Cor Total; empty without error df

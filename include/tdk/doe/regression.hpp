@@ -30,16 +30,16 @@ class ModelError : public std::runtime_error {
 /// Ordinary least squares of y on X (every column of X is a regressor; include a column of ones
 /// for an intercept). Preconditions: X.rows() == y.size().
 struct LinearFit {
-  Eigen::VectorXd beta;       ///< estimates
-  Eigen::VectorXd se;         ///< standard errors (NaN without residual df)
-  Eigen::MatrixXd xtx_inv;    ///< (X'X)^-1, from the QR factors
+  Eigen::VectorXd beta;     ///< estimates
+  Eigen::VectorXd se;       ///< standard errors (NaN without residual df)
+  Eigen::MatrixXd xtx_inv;  ///< (X'X)^-1, from the QR factors
   Eigen::VectorXd fitted, residuals;
-  Eigen::VectorXd leverage;   ///< diagonal of the hat matrix
-  double sse = 0.0;           ///< residual sum of squares
-  double sst = 0.0;           ///< total sum of squares about the mean (corrected)
-  int df_res = 0;             ///< n − p
-  double mse = 0.0;           ///< sse/df_res (NaN when df_res = 0)
-  double r2 = 0.0;            ///< 1 − sse/sst
+  Eigen::VectorXd leverage;  ///< diagonal of the hat matrix
+  double sse = 0.0;          ///< residual sum of squares
+  double sst = 0.0;          ///< total sum of squares about the mean (corrected)
+  int df_res = 0;            ///< n − p
+  double mse = 0.0;          ///< sse/df_res (NaN when df_res = 0)
+  double r2 = 0.0;           ///< 1 − sse/sst
   int rank = 0;
 };
 
@@ -85,13 +85,13 @@ struct FitStats {
 
 /// Stationary point of a quadratic model and the canonical form y = y_s + Σ λ_i w_i².
 struct Canonical {
-  bool exists = false;              ///< false for a non-quadratic model or a singular B
-  Eigen::VectorXd x_coded;          ///< stationary point, coded
-  double y = 0;                     ///< predicted response there
-  Eigen::VectorXd eigenvalues;      ///< λ_i of B, ascending
-  Eigen::MatrixXd eigenvectors;     ///< columns: the canonical axes, coded
-  std::string kind;                 ///< "maximum", "minimum" or "saddle point"
-  bool inside_region = false;       ///< |x_i| <= 1 for all i
+  bool exists = false;           ///< false for a non-quadratic model or a singular B
+  Eigen::VectorXd x_coded;       ///< stationary point, coded
+  double y = 0;                  ///< predicted response there
+  Eigen::VectorXd eigenvalues;   ///< λ_i of B, ascending
+  Eigen::MatrixXd eigenvectors;  ///< columns: the canonical axes, coded
+  std::string kind;              ///< "maximum", "minimum" or "saddle point"
+  bool inside_region = false;    ///< |x_i| <= 1 for all i
 };
 
 /// What the analysis needs besides the data.
@@ -110,12 +110,12 @@ struct RegressionResult {
   std::vector<CoefRow> coefficients;
   std::vector<AnovaRow> anova;  ///< Model, each term, Residual, [Lack of Fit, Pure Error,] Cor Total
   FitStats fit;
-  Polynomial actual;            ///< the model in actual units
+  Polynomial actual;  ///< the model in actual units
   std::string equation_coded, equation_actual;
   Canonical canonical;
   LinearFit lf;
   int n = 0;
-  int df_pure_error = 0;        ///< 0 without replicated points
+  int df_pure_error = 0;           ///< 0 without replicated points
   std::vector<std::string> notes;  ///< statements (no error df, saturated, aliased, ...)
 };
 

@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "tdk/core/audit.hpp"
-#include "tdk/doe/desirability.hpp"
 #include "tdk/doe/design.hpp"
+#include "tdk/doe/desirability.hpp"
 #include "tdk/doe/range.hpp"
 #include "tdk/doe/regression.hpp"
 #include "tdk/doe/run_sheet.hpp"
@@ -25,8 +25,8 @@ namespace tdk::doe {
 /// the result JSON; array entries are found by their name/source/term/factor, or by index).
 struct PaperFigure {
   std::string id, quantity, result, text, reason, unit;
-  std::optional<double> value;   ///< as printed
-  std::optional<double> below;   ///< printed as "< below"
+  std::optional<double> value;      ///< as printed
+  std::optional<double> below;      ///< printed as "< below"
   std::optional<double> tolerance;  ///< default: half a unit of the last printed digit
 };
 
@@ -39,24 +39,24 @@ struct AnalyzeSpec {
   std::string title;
   std::string method = "regression";  ///< regression | range
   std::filesystem::path data;
-  std::string data_name;              ///< as given, for messages
-  std::vector<std::string> factors;   ///< column names
-  std::vector<std::string> names;     ///< term names (default: the column names)
-  std::vector<std::string> units;     ///< unit of each factor's actual values (may be empty strings)
+  std::string data_name;             ///< as given, for messages
+  std::vector<std::string> factors;  ///< column names
+  std::vector<std::string> names;    ///< term names (default: the column names)
+  std::vector<std::string> units;    ///< unit of each factor's actual values (may be empty strings)
   std::vector<std::string> responses;
   /// Display names with units for figures and tables ([display] table: factor column, term name
   /// or response -> "frame bottom height h (mm)"); any UTF-8 text.
   std::map<std::string, std::string> display;
   bool coded = false;
-  std::vector<double> low, high;      ///< actual values at coded −1/+1
-  std::string design;                 ///< optional: the design whose levels the data must use
+  std::vector<double> low, high;  ///< actual values at coded −1/+1
+  std::string design;             ///< optional: the design whose levels the data must use
   doe::ModelOrder order = doe::ModelOrder::kQuadratic;
   doe::SsType ss = doe::SsType::kPartial;
   double alpha = 0.05;
   // Range analysis.
   std::vector<std::string> pool;
-  std::map<std::string, std::string> sn;                          ///< response -> smaller|larger|nominal
-  std::map<std::string, std::vector<std::string>> replicates;     ///< response -> replicate columns
+  std::map<std::string, std::string> sn;                       ///< response -> smaller|larger|nominal
+  std::map<std::string, std::vector<std::string>> replicates;  ///< response -> replicate columns
   // Optimisation.
   bool optimize = false;
   std::vector<GoalSpec> goals;
@@ -84,10 +84,10 @@ AnalyzeSpec parse_analyze(io::Section root, const io::Study& st, const std::map<
 /// The data of an analysis: factor settings (coded for regression, level labels for range) and
 /// the responses. Every problem names the file, row and column; throws InputError.
 struct Data {
-  Eigen::MatrixXd x;                   ///< runs × factors
-  std::vector<Eigen::VectorXd> y;      ///< one per response
+  Eigen::MatrixXd x;                                   ///< runs × factors
+  std::vector<Eigen::VectorXd> y;                      ///< one per response
   std::vector<std::vector<std::vector<double>>> reps;  ///< per response, per run: replicates (range S/N)
-  std::vector<double> centre, half;    ///< actual = centre + half·coded (regression)
+  std::vector<double> centre, half;                    ///< actual = centre + half·coded (regression)
 };
 Data read_data(const AnalyzeSpec& s);
 

@@ -92,8 +92,8 @@ double rod_catch_height(double edge, double tilt);
 
 /// Lower bound of L_s printed as eq. (6), in the paper's mixed units (L in mm in the moment, F in N),
 /// returned as the paper would read it: mm. For the audit only.
-double rod_height_eq6_paper_mm(int conveyor_blocks, double m, double edge, double mu_belt, double mu_rod,
-                               double yield, double tilt, double lean, double g);
+double rod_height_eq6_paper_mm(int conveyor_blocks, double m, double edge, double mu_belt, double mu_rod, double yield,
+                               double tilt, double lean, double g);
 
 // ---- The limits of a study -------------------------------------------------------------------
 

@@ -48,9 +48,9 @@ Block nominal_block(const BlockSpec& b);
 
 /// The timing of one push cycle, shared by every line (one linkage, one controller).
 struct CycleTiming {
-  double push_time = 0.0;    ///< duration of one lateral push, s
-  double peak_accel = 0.0;   ///< peak acceleration of the push, m/s²
-  double period = 0.0;       ///< push cycle P = close + push + open + interval, s
+  double push_time = 0.0;       ///< duration of one lateral push, s
+  double peak_accel = 0.0;      ///< peak acceleration of the push, m/s²
+  double period = 0.0;          ///< push cycle P = close + push + open + interval, s
   double release_offset = 0.0;  ///< release time of a row after its cycle starts, s
 };
 
@@ -62,20 +62,20 @@ constexpr int kFateCount = 8;
 struct BlockEvent {
   int line = 0, row = 0, index = 0;
   Fate fate = Fate::kPicked;
-  double edge = 0.0;     ///< m
-  double start = 0.0;    ///< time it starts moving on the belt, s
-  double y0 = 0.0;       ///< its front's distance to the pick point at start, m
-  double ready = 0.0;    ///< time its front reaches the pick point (NaN if it never does), s
-  double leave = 0.0;    ///< time it leaves the line (picked, removed), s
-  bool queued = false;   ///< it reached the pick point from rest behind the previous block
+  double edge = 0.0;    ///< m
+  double start = 0.0;   ///< time it starts moving on the belt, s
+  double y0 = 0.0;      ///< its front's distance to the pick point at start, m
+  double ready = 0.0;   ///< time its front reaches the pick point (NaN if it never does), s
+  double leave = 0.0;   ///< time it leaves the line (picked, removed), s
+  bool queued = false;  ///< it reached the pick point from rest behind the previous block
 };
 
 /// Counts of one line, or summed.
 struct Counts {
-  long blocks = 0;                     ///< blocks loaded
-  long fate[kFateCount] = {};          ///< by Fate; fate[kPicked] = successes
-  long empty_picks = 0;                ///< pick-up cycles with no block in place
-  long pick_cycles = 0;                ///< pick-up cycles in the working window
+  long blocks = 0;             ///< blocks loaded
+  long fate[kFateCount] = {};  ///< by Fate; fate[kPicked] = successes
+  long empty_picks = 0;        ///< pick-up cycles with no block in place
+  long pick_cycles = 0;        ///< pick-up cycles in the working window
   Counts& operator+=(const Counts& o);
 };
 
@@ -83,11 +83,11 @@ struct Counts {
 struct LoadOutcome {
   std::vector<Counts> lines;
   Counts total;
-  double sync_rate = 1.0;          ///< Y1, section 3.1.1
-  std::vector<double> line_sync;   ///< per line: (N_l − remaining_l)/N_l when the first line finishes
-  double success_rate = 1.0;       ///< Y2 = picked intact / blocks loaded
-  double first_finish = 0.0;       ///< s
-  double last_finish = 0.0;        ///< s
+  double sync_rate = 1.0;         ///< Y1, section 3.1.1
+  std::vector<double> line_sync;  ///< per line: (N_l − remaining_l)/N_l when the first line finishes
+  double success_rate = 1.0;      ///< Y2 = picked intact / blocks loaded
+  double first_finish = 0.0;      ///< s
+  double last_finish = 0.0;       ///< s
 };
 
 /// Simulates one load (frames × rows × blocks on every line). `nominal`: every block is the
@@ -102,10 +102,10 @@ struct Spread {
 
 struct SimResult {
   std::vector<LoadOutcome> replicates;
-  Counts total;                   ///< summed over replicates
-  Spread sync_rate, success_rate; ///< Y1, Y2 as fractions
-  std::vector<Spread> fate_rate;  ///< per Fate, fraction of blocks
-  Spread empty_pick_rate;         ///< per pick-up cycle
+  Counts total;                    ///< summed over replicates
+  Spread sync_rate, success_rate;  ///< Y1, Y2 as fractions
+  std::vector<Spread> fate_rate;   ///< per Fate, fraction of blocks
+  Spread empty_pick_rate;          ///< per pick-up cycle
   Summary summary;
 };
 

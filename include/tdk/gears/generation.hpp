@@ -58,7 +58,7 @@ struct FlankRange {
 struct Space {
   double s = 0.0;                  ///< arc length of its centre on the centrode, m
   double undercut_area = 0.0;      ///< area the fillet cut into the flank envelope (swallowtails trimmed), m²
-  bool undercut = false;  ///< the flank envelope folds back (a singular point), or a loop was cut
+  bool undercut = false;           ///< the flank envelope folds back (a singular point), or a loop was cut
   FlankRange lower, upper;         ///< flank on the decreasing-s side and on the increasing-s side
   std::size_t begin = 0, end = 0;  ///< its vertices in the outline, [begin, end)
 };

@@ -11,11 +11,11 @@ namespace tdk::gears {
 
 /// Polar pitch curve r(θ) of one gear, sampled at angles θ_j of its own body (rad), one turn.
 struct PitchCurve {
-  std::vector<double> theta;     ///< body angles, rad, increasing, θ_0 = 0, size M
-  std::vector<double> r;         ///< pitch radius, m
-  std::vector<double> dr;        ///< dr/dθ, m/rad
-  std::vector<double> d2r;       ///< d²r/dθ², m/rad²
-  double turn = 0.0;             ///< total body angle after the driver's full turn (2π when closed), rad
+  std::vector<double> theta;  ///< body angles, rad, increasing, θ_0 = 0, size M
+  std::vector<double> r;      ///< pitch radius, m
+  std::vector<double> dr;     ///< dr/dθ, m/rad
+  std::vector<double> d2r;    ///< d²r/dθ², m/rad²
+  double turn = 0.0;          ///< total body angle after the driver's full turn (2π when closed), rad
 
   /// Curvature κ_j = (r² + 2r′² − r r″)/(r² + r′²)^{3/2}, 1/m; > 0 convex (pitch-curve standard form).
   std::vector<double> curvature() const;
@@ -50,7 +50,7 @@ std::vector<double> periodic_derivative(const std::vector<double>& f, double h);
 /// must equal π·m·z; convex parts must have a radius of curvature of at least m·z_min/2 with
 /// z_min = 2/sin²α_n (rack-cutter undercut limit, Litvin & Fuentes 2004, §7.9); concave parts are listed.
 struct CuttingCheck {
-  double module = 0.0;              ///< m
+  double module = 0.0;  ///< m
   int teeth = 0;
   double perimeter_error = 0.0;     ///< perimeter − π m z, m
   double min_convex_radius = 0.0;   ///< smallest radius of curvature on convex parts, m

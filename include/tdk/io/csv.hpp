@@ -21,11 +21,11 @@
 namespace tdk::io {
 
 struct CsvOptions {
-  bool bom = false;   ///< always write a UTF-8 byte-order mark
+  bool bom = false;  ///< always write a UTF-8 byte-order mark
   /// Write the mark when a column name holds non-ASCII text (μ, ≤, Chinese): Excel on a Chinese
   /// Windows then reads the file as UTF-8. Off with --no-bom.
   bool bom_when_non_ascii = true;
-  int digits = 0;     ///< 0: shortest round-trip; >0: that many significant digits
+  int digits = 0;  ///< 0: shortest round-trip; >0: that many significant digits
 };
 
 /// Renders a table as CSV text (RFC 4180 quoting).
@@ -78,9 +78,9 @@ class CsvReader {
 /// one buffer (a million rows cost their text and one offset per cell).
 class CsvData {
  public:
-  std::string file;                 ///< for messages
+  std::string file;  ///< for messages
   std::vector<std::string> header;
-  std::vector<int> line_of_row;     ///< 1-based file line of each row
+  std::vector<int> line_of_row;  ///< 1-based file line of each row
 
   std::size_t row_count() const { return line_of_row.size(); }
   std::string_view cell(std::size_t row, std::size_t col) const;
@@ -95,8 +95,8 @@ class CsvData {
   void add_row(const std::vector<std::string>& cells, int line);
 
  private:
-  std::string text_;               // every cell, end to end
-  std::vector<std::size_t> end_;   // end of each cell in text_, row-major
+  std::string text_;              // every cell, end to end
+  std::vector<std::size_t> end_;  // end of each cell in text_, row-major
 };
 
 /// Parses CSV text (see the head of this file for the rules).

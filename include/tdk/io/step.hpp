@@ -2,8 +2,8 @@
 // Solids for CAD: plates extruded from closed outlines (gears, carriers, arms), written as STEP
 // AP214 (one named product per part) through Open CASCADE (LGPL-2.1 with exception, linked
 // dynamically; optional at build time: `occt_available()` says whether it is there), and as STL by
-// tdk's own writer (always there). STEP and STL are written in millimetres; every coordinate given here is in metres. Files are written
-// to a temporary name and renamed when complete.
+// tdk's own writer (always there). STEP and STL are written in millimetres; every coordinate given here is in metres.
+// Files are written to a temporary name and renamed when complete.
 #include <array>
 #include <cstdint>
 #include <filesystem>

@@ -170,9 +170,9 @@ class Study {
   std::uint64_t hash_ = 0;
   std::vector<Problem> problems_;
   bool check_only_ = false;
-  std::set<std::string> read_;                            // full dotted paths that were read
-  std::map<std::string, std::set<std::string>> asked_;    // table path -> keys asked for (for hints)
-  std::set<std::string> overridden_;                      // keys set from the command line
+  std::set<std::string> read_;                          // full dotted paths that were read
+  std::map<std::string, std::set<std::string>> asked_;  // table path -> keys asked for (for hints)
+  std::set<std::string> overridden_;                    // keys set from the command line
 };
 
 /// FNV-1a 64-bit hash (stable across platforms; for provenance, not security).

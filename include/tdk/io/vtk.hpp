@@ -23,12 +23,12 @@ struct VtkArray {
 /// (triangles and quads: a surface mesh, plane walls). With neither every point is a vertex cell.
 /// Lines and polygons are not mixed.
 struct PolyData {
-  std::vector<double> points;                    ///< 3 per point
-  std::vector<std::array<std::int64_t, 2>> lines;  ///< point index pairs; empty: vertices
+  std::vector<double> points;                          ///< 3 per point
+  std::vector<std::array<std::int64_t, 2>> lines;      ///< point index pairs; empty: vertices
   std::vector<std::array<std::int64_t, 3>> triangles;  ///< point index triples (polys); empty: none
   std::vector<std::array<std::int64_t, 4>> quads;      ///< point index quadruples (polys, after the triangles)
   std::vector<VtkArray> point_data;
-  std::vector<VtkArray> cell_data;               ///< one tuple per cell (vertex, line or triangle)
+  std::vector<VtkArray> cell_data;  ///< one tuple per cell (vertex, line or triangle)
 
   std::size_t point_count() const { return points.size() / 3; }
   std::size_t cell_count() const {

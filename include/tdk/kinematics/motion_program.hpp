@@ -32,7 +32,7 @@ struct Segment {
   double duration = 0.0;  ///< span of x this segment occupies (rad or s); > 0
   double u_begin = 0.0;   ///< window of the law that is run, 0 ≤ u_begin < u_end ≤ 1
   double u_end = 1.0;
-  std::string label;      ///< optional, e.g. "128 → 72"
+  std::string label;  ///< optional, e.g. "128 → 72"
 
   /// Span of x the whole law (u from 0 to 1) would take: duration/(u_end − u_begin).
   double law_span() const { return duration / (u_end - u_begin); }
@@ -41,10 +41,10 @@ struct Segment {
 /// Displacement and derivatives with respect to x at one point of the programme.
 struct ProgramPoint {
   double x = 0.0;
-  double s = 0.0;  ///< displacement (m)
-  double v = 0.0;  ///< ds/dx (m/rad or m/s)
-  double a = 0.0;  ///< d²s/dx²
-  double j = 0.0;  ///< d³s/dx³
+  double s = 0.0;           ///< displacement (m)
+  double v = 0.0;           ///< ds/dx (m/rad or m/s)
+  double a = 0.0;           ///< d²s/dx²
+  double j = 0.0;           ///< d³s/dx³
   std::size_t segment = 0;  ///< index of the segment that holds x
 };
 
@@ -54,8 +54,8 @@ enum class Boundary { kRest, kCyclic };
 
 /// Continuity at one joint: the value just after minus the value just before.
 struct Joint {
-  std::size_t index = 0;  ///< joint k lies between segment k−1 and segment k (0: the start)
-  double x = 0.0;         ///< where, in x
+  std::size_t index = 0;                ///< joint k lies between segment k−1 and segment k (0: the start)
+  double x = 0.0;                       ///< where, in x
   double ds = 0.0, dv = 0.0, da = 0.0;  ///< jumps of s, ds/dx, d²s/dx²
   /// Highest derivative that is continuous: −1 (position jumps), 0 (C0: velocity jumps),
   /// 1 (C1: acceleration jumps), 2 (C2).

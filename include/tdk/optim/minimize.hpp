@@ -40,19 +40,19 @@ enum class DeStrategy {
 
 struct DeOptions {
   DeStrategy strategy = DeStrategy::kCurrentToBest1;
-  int population = 0;        ///< individuals; 0: 10 × dimension (at least 20); never fewer than 4
-  int generations = 300;     ///< maximum generations
-  double f_weight = 0.7;     ///< differential weight F, typical 0.5–0.9
-  double crossover = 0.9;    ///< crossover rate CR in [0, 1]
-  double tol = 1e-10;        ///< stop when max − min of the population's f ≤ tol·(1 + |f_best|)
-  std::uint64_t seed = 1;    ///< seed of the counter-based generator
-  int threads = 1;           ///< evaluations per generation in parallel (results unchanged)
-  std::vector<std::vector<double>> initial;  ///< optional individuals placed first in the population
+  int population = 0;                         ///< individuals; 0: 10 × dimension (at least 20); never fewer than 4
+  int generations = 300;                      ///< maximum generations
+  double f_weight = 0.7;                      ///< differential weight F, typical 0.5–0.9
+  double crossover = 0.9;                     ///< crossover rate CR in [0, 1]
+  double tol = 1e-10;                         ///< stop when max − min of the population's f ≤ tol·(1 + |f_best|)
+  std::uint64_t seed = 1;                     ///< seed of the counter-based generator
+  int threads = 1;                            ///< evaluations per generation in parallel (results unchanged)
+  std::vector<std::vector<double>> initial;   ///< optional individuals placed first in the population
   const std::atomic<bool>* cancel = nullptr;  ///< polled every generation: set, the run ends with kCancelled
   // ε-constrained DE only (differential_evolution_eps): the ε level starts at the violation of the
   // θ-th best of the first population and shrinks as (1 − t/Tc)^cp to 0 at Tc = eps_generations × generations.
-  double eps_theta = 0.2;       ///< θ as a fraction of the population
-  double eps_cp = 5.0;          ///< cp, the exponent of the ε schedule
+  double eps_theta = 0.2;        ///< θ as a fraction of the population
+  double eps_cp = 5.0;           ///< cp, the exponent of the ε schedule
   double eps_generations = 0.5;  ///< Tc as a fraction of `generations`
 };
 
@@ -74,9 +74,9 @@ ConstrainedResult differential_evolution_eps(const ConstrainedObjective& f, cons
 
 struct NelderMeadOptions {
   int max_evaluations = 2000;
-  double initial_step = 0.05;  ///< simplex edge as a fraction of the box width per variable
-  double tol_f = 1e-12;        ///< stop when the simplex's f spread ≤ tol_f·(1 + |f|)
-  double tol_x = 1e-10;        ///< … or its size ≤ tol_x·(box width)
+  double initial_step = 0.05;                 ///< simplex edge as a fraction of the box width per variable
+  double tol_f = 1e-12;                       ///< stop when the simplex's f spread ≤ tol_f·(1 + |f|)
+  double tol_x = 1e-10;                       ///< … or its size ≤ tol_x·(box width)
   const std::atomic<bool>* cancel = nullptr;  ///< polled every iteration: set, the run ends with kCancelled
 };
 

@@ -20,27 +20,27 @@
 namespace tdk::planetary {
 
 struct BuildableOptions {
-  int harmonics = 4;            ///< K, harmonics of log ψ′
-  int samples = 360;            ///< M, carrier-angle samples in the search (the final design uses `final_samples`)
-  int final_samples = 3600;     ///< samples of the reported design
-  double ratio_min = 0.4;       ///< lower bound of I
-  double ratio_max = 2.5;       ///< upper bound of I
-  double max_slope = 0.5235987755982988;  ///< |ν| bound on all four pitch curves, rad (30°)
-  double max_gearbox_radius = 0.150;      ///< L1 + max planet pitch radius + allowance < this, m
-  double gearbox_allowance = 0.0;         ///< addendum + wall added to the planet's pitch radius, m
-  double max_below_lowest = 0.005;        ///< path may dip this far below the lowest pose, m
+  int harmonics = 4;         ///< K, harmonics of log ψ′
+  int samples = 360;         ///< M, carrier-angle samples in the search (the final design uses `final_samples`)
+  int final_samples = 3600;  ///< samples of the reported design
+  double ratio_min = 0.4;    ///< lower bound of I
+  double ratio_max = 2.5;    ///< upper bound of I
+  double max_slope = 0.5235987755982988;              ///< |ν| bound on all four pitch curves, rad (30°)
+  double max_gearbox_radius = 0.150;                  ///< L1 + max planet pitch radius + allowance < this, m
+  double gearbox_allowance = 0.0;                     ///< addendum + wall added to the planet's pitch radius, m
+  double max_below_lowest = 0.005;                    ///< path may dip this far below the lowest pose, m
   double angle_weight = 1e-3 / 0.017453292519943295;  ///< m per rad in the error (1 mm per degree)
   double position_cap = std::numeric_limits<double>::infinity();  ///< max position error allowed, m
   double angle_cap = std::numeric_limits<double>::infinity();     ///< max angle error allowed, rad
-  double a12 = kSeedA12;        ///< first-stage centre distance, m
-  double a34 = 0.0;             ///< second-stage centre distance, m; ≤ 0: L1 − a12
-  int direction = -1;           ///< carrier sense
-  double L1_min = 0.05, L1_max = 0.13;   ///< carrier length bounds, m
-  double L2_min = 0.10, L2_max = 0.30;   ///< arm length bounds, m
-  double pivot_box = 0.30;               ///< |A_x|, |A_y| bound, m
-  int population = 0;           ///< DE population; 0: 12 × variables
-  int generations = 600;        ///< DE generations per start
-  int starts = 3;               ///< independent DE starts (seeds seed, seed+1, …); the best is polished
+  double a12 = kSeedA12;                                          ///< first-stage centre distance, m
+  double a34 = 0.0;                     ///< second-stage centre distance, m; ≤ 0: L1 − a12
+  int direction = -1;                   ///< carrier sense
+  double L1_min = 0.05, L1_max = 0.13;  ///< carrier length bounds, m
+  double L2_min = 0.10, L2_max = 0.30;  ///< arm length bounds, m
+  double pivot_box = 0.30;              ///< |A_x|, |A_y| bound, m
+  int population = 0;                   ///< DE population; 0: 12 × variables
+  int generations = 600;                ///< DE generations per start
+  int starts = 3;                       ///< independent DE starts (seeds seed, seed+1, …); the best is polished
   std::uint64_t seed = 1;
   int threads = 1;
   /// Metric definitions and requirement bounds; the requirements whose bit is set in
@@ -65,18 +65,18 @@ struct PoseResidual {
 
 struct BuildableResult {
   TrainDesign design;
-  std::vector<double> fourier;          ///< a1, b1, …, aK, bK of g(α)
-  std::vector<PoseResidual> residuals;  ///< per key pose, in order
-  double objective = 0.0;               ///< minimax error, m (1 mm per degree folded in)
-  double max_position_error = 0.0;      ///< m
-  double max_angle_error = 0.0;         ///< rad
-  double penalty = 0.0;                 ///< gear-train constraint violation left (0 when feasible)
-  double requirement_penalty = 0.0;     ///< violation of the enforced requirements left, m-equivalent
-  Metrics search_metrics;               ///< the path metrics as the search sees them (ratio kinematics)
+  std::vector<double> fourier;              ///< a1, b1, …, aK, bK of g(α)
+  std::vector<PoseResidual> residuals;      ///< per key pose, in order
+  double objective = 0.0;                   ///< minimax error, m (1 mm per degree folded in)
+  double max_position_error = 0.0;          ///< m
+  double max_angle_error = 0.0;             ///< rad
+  double penalty = 0.0;                     ///< gear-train constraint violation left (0 when feasible)
+  double requirement_penalty = 0.0;         ///< violation of the enforced requirements left, m-equivalent
+  Metrics search_metrics;                   ///< the path metrics as the search sees them (ratio kinematics)
   double ratio_min = 0.0, ratio_max = 0.0;  ///< of the design's I
-  double max_slope = 0.0;               ///< largest |ν| over the four curves, rad
-  double gearbox_radius = 0.0;          ///< m
-  double lowest_path = 0.0;             ///< min y of the path, m
+  double max_slope = 0.0;                   ///< largest |ν| over the four curves, rad
+  double gearbox_radius = 0.0;              ///< m
+  double lowest_path = 0.0;                 ///< min y of the path, m
   long evaluations = 0;
   Summary summary;
 };

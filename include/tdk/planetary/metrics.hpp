@@ -18,15 +18,15 @@ namespace tdk::planetary {
 /// Which key poses define the metrics (zero-based indices into the design's pose_alpha) and the
 /// operating point.
 struct PlantingSpec {
-  int picking_pose = 0;         ///< q1: the picking angle is the clamp angle here
-  int picking_end_pose = 2;     ///< q3: picking depth is the chord q1–q3
-  int planting_pose = 5;        ///< q6 (used for K)
-  int hole_pose_a = 4, hole_pose_b = 6;  ///< q5, q7: default soil surface at their mean height
-  int picking_start_pose = 9;   ///< q10: the working stroke runs from here to planting
-  std::optional<double> surface_y;       ///< soil surface height, m (default: mean y at q5, q7)
+  int picking_pose = 0;                    ///< q1: the picking angle is the clamp angle here
+  int picking_end_pose = 2;                ///< q3: picking depth is the chord q1–q3
+  int planting_pose = 5;                   ///< q6 (used for K)
+  int hole_pose_a = 4, hole_pose_b = 6;    ///< q5, q7: default soil surface at their mean height
+  int picking_start_pose = 9;              ///< q10: the working stroke runs from here to planting
+  std::optional<double> surface_y;         ///< soil surface height, m (default: mean y at q5, q7)
   double omega = 2.0 * 3.141592653589793;  ///< carrier speed, rad/s (60 r/min: 120 plants/min, two arms)
-  double forward_speed = 0.6;   ///< machine speed along +x, m/s
-  double gearbox_allowance = 0.0;  ///< addendum + wall beyond the planet pitch curve, m
+  double forward_speed = 0.6;              ///< machine speed along +x, m/s
+  double gearbox_allowance = 0.0;          ///< addendum + wall beyond the planet pitch curve, m
   /// Seedling box (tray) face: angle to the horizontal (seed 002, §1.2.1 (1): 55°) and the lower edge
   /// of the face, m. The box is the region behind the face and above its lower edge (docs/planetary.md).
   /// Unset edge: the design's clamp point at `picking_pose` (the capability sets the target q1).
@@ -84,10 +84,10 @@ Metrics compute_metrics(const TrainDesign& d, const TrainGears& g, const Traject
 struct Requirements {
   double picking_angle_min = -0.0872664626, picking_angle_max = 0.2617993878;  // −5° … 15°
   double pushing_angle_min = 0.872664626;                                      // > 50°
-  double difference_min = 0.872664626, difference_max = 1.0471975512;         // 50° … 60°
+  double difference_min = 0.872664626, difference_max = 1.0471975512;          // 50° … 60°
   double picking_depth_min = 0.040;                                            // > 40 mm
   double gearbox_radius_max = 0.150;                                           // < 150 mm
-  double planting_depth_min = 0.015, planting_depth_max = 0.025;              // 15 … 25 mm
+  double planting_depth_min = 0.015, planting_depth_max = 0.025;               // 15 … 25 mm
   double hole_width_max = 0.030;                                               // < 30 mm
   double uprightness_min = 1.2217304764;                                       // ≥ 70° (§1.2.1 (8))
   double tray_clearance_min = 0.0;                                             // > 0 at q4 (§2.2, Table 1)
@@ -96,8 +96,16 @@ struct Requirements {
 
 /// The requirements, in the order of the requirement table; bit i of Requirements::enforce.
 enum RequirementId : unsigned {
-  kPickingAngle, kPushingAngle, kAngleDifference, kPickingDepth, kGearboxRadius, kPlantingDepth, kHoleWidth,
-  kUprightness, kTrayClearance, kRequirementCount
+  kPickingAngle,
+  kPushingAngle,
+  kAngleDifference,
+  kPickingDepth,
+  kGearboxRadius,
+  kPlantingDepth,
+  kHoleWidth,
+  kUprightness,
+  kTrayClearance,
+  kRequirementCount
 };
 /// Study names of the requirements ("picking_angle", …, "tray_clearance"), indexed by RequirementId.
 const std::vector<std::string>& requirement_names();
@@ -112,16 +120,16 @@ CheckList requirement_checks(const Metrics& m, const Requirements& r);
 
 struct ToleranceSpec {
   int runs = 200;
-  double backlash = 0.0001;           ///< design circumferential backlash per mesh, m (0.1 mm)
-  double center_distance_error = 0.00005;  ///< ± uniform error of each centre distance, m (0.05 mm)
+  double backlash = 0.0001;                        ///< design circumferential backlash per mesh, m (0.1 mm)
+  double center_distance_error = 0.00005;          ///< ± uniform error of each centre distance, m (0.05 mm)
   double pressure_angle = kStandardPressureAngle;  ///< of the tooth profile, rad: Δj = 2 Δa tan α
   // The load the planet carries (arm, clamp and seedling as one rigid body), which decides the flank
   // in contact: mass, centre of mass on the line planet centre → clamp point at `arm_cg_fraction` of
   // L2, radius of gyration about that centre (≤ 0: L2/√12, a slender bar of length L2).
-  double arm_mass = 0.5;              ///< kg
+  double arm_mass = 0.5;  ///< kg
   double arm_cg_fraction = 0.5;
-  double arm_gyration_radius = 0.0;   ///< m
-  double gravity = 9.81;              ///< m/s², along −y
+  double arm_gyration_radius = 0.0;  ///< m
+  double gravity = 9.81;             ///< m/s², along −y
   std::uint64_t seed = 1;
 };
 
@@ -156,7 +164,7 @@ struct ToleranceResult {
 /// δ ahead where the coast flank is, switching where the arm's torque changes sign (flank_load);
 /// the errors also lengthen the carrier. The path is retraced and the planting metrics measured.
 /// `run.cancel` is polled every run (a cancelled study returns with `cancelled` set).
-ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base, const PlantingSpec& s,
-                                const ToleranceSpec& ts, const RunOptions& run = {});
+ToleranceResult tolerance_study(const TrainDesign& d, const TrainGears& g, const Trajectory& base,
+                                const PlantingSpec& s, const ToleranceSpec& ts, const RunOptions& run = {});
 
 }  // namespace tdk::planetary

@@ -30,13 +30,13 @@ bool best_fixed_pivot(const std::vector<Pose>& q, const Vec2& B1, Vec2& A, doubl
 /// What a 2R solution looks like (eq. (6), (7) with B_i in place of the misprinted B_1).
 struct ChainSummary {
   Vec2 A, B1;
-  double F = 0.0;            ///< eq. (5), m⁴
-  double L11 = 0.0;          ///< |B_1 − A|, m
+  double F = 0.0;                                                  ///< eq. (5), m⁴
+  double L11 = 0.0;                                                ///< |B_1 − A|, m
   double L1_mean = 0.0, L1_std = 0.0, L1_min = 0.0, L1_max = 0.0;  ///< over all poses, m
-  double L2 = 0.0;           ///< |q_i − B_i|, the same for every pose, m
-  double theta11 = 0.0;      ///< initial carrier angle, rad (eq. (6))
-  double theta21 = 0.0;      ///< initial arm angle, rad (eq. (6))
-  double length_objective = 0.0, length_variance = 0.0;  ///< m², see above
+  double L2 = 0.0;                                                 ///< |q_i − B_i|, the same for every pose, m
+  double theta11 = 0.0;                                            ///< initial carrier angle, rad (eq. (6))
+  double theta21 = 0.0;                                            ///< initial arm angle, rad (eq. (6))
+  double length_objective = 0.0, length_variance = 0.0;            ///< m², see above
 };
 ChainSummary summarize_chain(const std::vector<Pose>& q, const Vec2& A, const Vec2& B1);
 
@@ -61,26 +61,26 @@ PaperSynthesis synthesize_paper(const std::vector<Pose>& q, const PaperSynthesis
 /// Relative angles of a 2R solution (eq. (6), (8)) with the carrier unwrapped to exactly one turn.
 struct RelativeAngles {
   std::vector<double> theta1, theta2;  ///< absolute carrier and arm angles at each pose, rad (eq. 6)
-  std::vector<double> alpha;   ///< carrier rotation since q1 in its turning sense, size N + 1 (last = 2π), rad
-  std::vector<double> psi;     ///< arm rotation relative to the carrier, eq. (8), size N + 1 (last = 2π), rad
-  std::vector<double> node_ratio;  ///< I = Δα/Δψ between consecutive poses (eq. (9)), size N
-  int raw_winding = 0;   ///< turns of the naively wrapped carrier steps (0 for Table 2)
-  int direction = -1;    ///< −1: carrier clockwise, +1 anticlockwise
+  std::vector<double> alpha;           ///< carrier rotation since q1 in its turning sense, size N + 1 (last = 2π), rad
+  std::vector<double> psi;             ///< arm rotation relative to the carrier, eq. (8), size N + 1 (last = 2π), rad
+  std::vector<double> node_ratio;      ///< I = Δα/Δψ between consecutive poses (eq. (9)), size N
+  int raw_winding = 0;                 ///< turns of the naively wrapped carrier steps (0 for Table 2)
+  int direction = -1;                  ///< −1: carrier clockwise, +1 anticlockwise
 };
 /// `direction` 0 picks the sense with the larger carrier travel.
 RelativeAngles relative_angles(const std::vector<Pose>& q, const Vec2& A, const Vec2& B1, int direction = 0);
 
 /// One defect of a paper-method design.
 struct Defect {
-  std::string kind;     ///< order, negative_ratio, reach, spline_ratio, closure
+  std::string kind;        ///< order, negative_ratio, reach, spline_ratio, closure
   int from = -1, to = -1;  ///< poses involved (zero-based), −1 when global
-  double value = 0.0;   ///< the offending quantity in SI (rad, m, or a ratio)
-  std::string message;  ///< in words, with the field's units
+  double value = 0.0;      ///< the offending quantity in SI (rad, m, or a ratio)
+  std::string message;     ///< in words, with the field's units
 };
 
 struct SplineRatio {
   std::vector<double> alpha, psi, ratio;  ///< samples of the parametric spline, rad, rad, −
-  double negative_fraction = 0.0;  ///< share of the spline parameter where I < 0
+  double negative_fraction = 0.0;         ///< share of the spline parameter where I < 0
   double max_abs_ratio = 0.0;
 };
 /// The paper's step after eq. (8): a cubic spline through (α_i, ψ_i) in pose order, parametrised by

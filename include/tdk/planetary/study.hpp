@@ -35,7 +35,7 @@ inline constexpr std::size_t kMaxPoses = 100;
 
 /// The gears' cutting data ([gears]).
 struct GearCutting {
-  double module = 0.0015;                      ///< m (1.5 mm)
+  double module = 0.0015;                          ///< m (1.5 mm)
   double pressure_angle = kStandardPressureAngle;  ///< rad (20°)
   Split split = Split::kClosing;
 };

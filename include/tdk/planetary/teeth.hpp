@@ -72,7 +72,7 @@ DesignTeeth design_teeth(const StudySpec& s);
 /// the gears cannot be cut at all, one failing check "teeth.cut" whose note is the reason.
 CheckList verdict_tooth_checks(const TrainGears& g, const TeethSpec& t);
 
-void write_teeth_files(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t, io::OutputDir& out,
-                       bool cad, std::vector<std::string>& notes);
+void write_teeth_files(const TrainTeeth& tt, const TrainDesign& d, const TeethSpec& t, io::OutputDir& out, bool cad,
+                       std::vector<std::string>& notes);
 
 }  // namespace tdk::planetary

@@ -21,16 +21,16 @@ inline constexpr double kStandardPressureAngle = 0.3490658503988659;
 
 /// A design: carrier geometry and the relative-rotation law ψ′(α) = 1/I(α).
 struct TrainDesign {
-  Vec2 A{0.0, 0.0};          ///< fixed pivot (sun centre), m
-  double L1 = 0.09;          ///< carrier length A→planet centre, m
-  double L2 = 0.19;          ///< planet centre → clamp point, m
-  double theta10 = 0.0;      ///< carrier direction at α = 0, rad
-  double theta20 = 0.0;      ///< arm direction (planet centre → clamp point) at α = 0, rad
-  double clamp_offset = 0.0; ///< clamp angle − arm direction, rad
-  int direction = -1;        ///< −1 carrier clockwise, +1 anticlockwise
-  double a12 = kSeedA12;     ///< first-stage centre distance, m
-  double a34 = 0.0;          ///< second-stage centre distance, m; ≤ 0: L1 − a12 (shafts collinear)
-  std::vector<double> inv_ratio;  ///< ψ′ = 1/I at α_j = 2πj/M, M ≥ 8, all > 0, mean exactly 1
+  Vec2 A{0.0, 0.0};                ///< fixed pivot (sun centre), m
+  double L1 = 0.09;                ///< carrier length A→planet centre, m
+  double L2 = 0.19;                ///< planet centre → clamp point, m
+  double theta10 = 0.0;            ///< carrier direction at α = 0, rad
+  double theta20 = 0.0;            ///< arm direction (planet centre → clamp point) at α = 0, rad
+  double clamp_offset = 0.0;       ///< clamp angle − arm direction, rad
+  int direction = -1;              ///< −1 carrier clockwise, +1 anticlockwise
+  double a12 = kSeedA12;           ///< first-stage centre distance, m
+  double a34 = 0.0;                ///< second-stage centre distance, m; ≤ 0: L1 − a12 (shafts collinear)
+  std::vector<double> inv_ratio;   ///< ψ′ = 1/I at α_j = 2πj/M, M ≥ 8, all > 0, mean exactly 1
   std::vector<double> pose_alpha;  ///< α at which each key pose is reached (for metrics), rad
 
   double stage2_distance() const { return a34 > 0.0 ? a34 : L1 - a12; }
@@ -41,13 +41,13 @@ std::vector<double> relative_rotation(const std::vector<double>& inv_ratio);
 
 /// The gear set of a design (seed 002, eq. (10)–(14)).
 struct TrainGears {
-  double ks = 1.0;               ///< ratio split factor k_s of eq. (10)
-  std::vector<double> I;         ///< total ratio at α_j
-  std::vector<double> i12;       ///< stage-1 ratio at α_j (sun relative to carrier → gear 2)
-  std::vector<double> i34_on_d2; ///< stage-2 ratio resampled on a uniform grid of gear 3's own angle
-  gears::PitchPair stage1;       ///< sun 1 (driver, relative to the carrier) and gear 2
-  gears::PitchPair stage2;       ///< gear 3 (driver) and planet 4
-  double gear2_turn_ks1 = 0.0;   ///< gear 2's turn per carrier turn had k_s been 1, rad
+  double ks = 1.0;                ///< ratio split factor k_s of eq. (10)
+  std::vector<double> I;          ///< total ratio at α_j
+  std::vector<double> i12;        ///< stage-1 ratio at α_j (sun relative to carrier → gear 2)
+  std::vector<double> i34_on_d2;  ///< stage-2 ratio resampled on a uniform grid of gear 3's own angle
+  gears::PitchPair stage1;        ///< sun 1 (driver, relative to the carrier) and gear 2
+  gears::PitchPair stage2;        ///< gear 3 (driver) and planet 4
+  double gear2_turn_ks1 = 0.0;    ///< gear 2's turn per carrier turn had k_s been 1, rad
 };
 
 /// k_s closes gear 2 when it is the mean of I^(−1/2) (the notes' fix; k_s = 1 does not close).
@@ -59,16 +59,16 @@ bool gears_close(const TrainGears& g);
 
 /// Samples of the whole motion at α_j = 2πj/M (one carrier turn).
 struct Trajectory {
-  std::vector<double> alpha;    ///< rad
-  std::vector<double> psi;      ///< planet rotation relative to the carrier, rad
-  std::vector<double> dpsi;     ///< dψ/dα
-  std::vector<double> d2psi;    ///< d²ψ/dα²
-  std::vector<double> x, y;     ///< clamp point, m
-  std::vector<double> phi;      ///< clamp angle, rad
-  std::vector<double> bx, by;   ///< planet centre, m
-  std::vector<double> vx, vy, ax, ay;  ///< clamp point velocity (m/s) and acceleration (m/s²) at ω
+  std::vector<double> alpha;                 ///< rad
+  std::vector<double> psi;                   ///< planet rotation relative to the carrier, rad
+  std::vector<double> dpsi;                  ///< dψ/dα
+  std::vector<double> d2psi;                 ///< d²ψ/dα²
+  std::vector<double> x, y;                  ///< clamp point, m
+  std::vector<double> phi;                   ///< clamp angle, rad
+  std::vector<double> bx, by;                ///< planet centre, m
+  std::vector<double> vx, vy, ax, ay;        ///< clamp point velocity (m/s) and acceleration (m/s²) at ω
   std::vector<double> arm_omega, arm_alpha;  ///< absolute arm angular velocity (rad/s), acceleration (rad/s²)
-  double omega = 0.0;           ///< carrier speed, rad/s
+  double omega = 0.0;                        ///< carrier speed, rad/s
 };
 
 /// Kinematics of the idealised train straight from ψ′ (no gears), at carrier speed ω (rad/s).

@@ -17,10 +17,10 @@ namespace tdk::plot {
 /// A colour as an SVG colour string ("#1f77b4"). Empty: the next colour of the palette.
 struct Style {
   std::string color{};
-  double width = 1.6;          ///< line width, px
-  std::string dash{};          ///< SVG dash array ("6 3"), empty for solid
-  std::string marker{};        ///< "", "o", "s", "^", "x", "+", "d"
-  double marker_size = 4.0;    ///< px (radius)
+  double width = 1.6;        ///< line width, px
+  std::string dash{};        ///< SVG dash array ("6 3"), empty for solid
+  std::string marker{};      ///< "", "o", "s", "^", "x", "+", "d"
+  double marker_size = 4.0;  ///< px (radius)
   double opacity = 1.0;
 
   // Named styles, so that one kind of line looks the same in every figure.
@@ -59,7 +59,7 @@ struct ContourSeries {
   Grid grid;
   std::vector<double> levels;  ///< empty: about 10 nice levels
   bool filled = false;
-  bool labels = true;          ///< level values along the lines
+  bool labels = true;  ///< level values along the lines
   Colormap cmap = Colormap::kViridis;
   std::string colorbar_label;
 };
@@ -89,10 +89,10 @@ enum class LegendPos { kBest, kUpperRight, kUpperLeft, kLowerRight, kLowerLeft, 
 /// The look of every figure of a run: the `[figure]` section of a study file.
 struct FigureStyle {
   std::string font_family = "DejaVu Sans, Noto Sans CJK SC, sans-serif";
-  double font_size_pt = 0;     ///< tick-label size in pt; 0: the figure's own (11 px)
-  double width_mm = 0;         ///< 0: the figure's own width
-  double height_mm = 0;        ///< 0: the figure's own height
-  double png_dpi = 192;        ///< resolution of the PNG copies (--png)
+  double font_size_pt = 0;       ///< tick-label size in pt; 0: the figure's own (11 px)
+  double width_mm = 0;           ///< 0: the figure's own width
+  double height_mm = 0;          ///< 0: the figure's own height
+  double png_dpi = 192;          ///< resolution of the PNG copies (--png)
   std::optional<Colormap> cmap;  ///< unset: each figure's own
 };
 /// Colour map by name ("viridis", "coolwarm", "gray"); nullopt for an unknown name.
@@ -112,8 +112,8 @@ class Figure {
   double height = 420;  ///< px
   std::optional<double> xmin, xmax, ymin, ymax, y2min, y2max;
   bool xlog = false, ylog = false;  ///< base-10 logarithmic axes (non-positive values are left out)
-  double font_size = 11;  ///< tick labels and legend; axis labels +2, title +3, point labels -1
-  bool equal_aspect = false;  ///< one unit on x the same length as on y (trajectories, gears)
+  double font_size = 11;            ///< tick labels and legend; axis labels +2, title +3, point labels -1
+  bool equal_aspect = false;        ///< one unit on x the same length as on y (trajectories, gears)
   bool grid = true;
   LegendPos legend = LegendPos::kBest;
   std::string font_family = "DejaVu Sans, Noto Sans CJK SC, sans-serif";

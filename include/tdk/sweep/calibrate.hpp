@@ -27,11 +27,11 @@ namespace tdk::sweep {
 
 /// A measured figure the simulation must reproduce.
 struct Target {
-  std::string name;          ///< "repose"
-  std::string path;          ///< JSON pointer into the run's summary.json
-  std::string unit;          ///< "deg"
-  double value = 0;          ///< the measurement
-  double uncertainty = 0;    ///< its standard uncertainty (> 0), same unit
+  std::string name;        ///< "repose"
+  std::string path;        ///< JSON pointer into the run's summary.json
+  std::string unit;        ///< "deg"
+  double value = 0;        ///< the measurement
+  double uncertainty = 0;  ///< its standard uncertainty (> 0), same unit
 };
 
 struct CalibrationPlan {
@@ -39,14 +39,14 @@ struct CalibrationPlan {
   std::filesystem::path base_study;  ///< the virtual test (absolute)
   std::string noun, verb;            ///< e.g. "dem run"
   std::vector<Target> targets;
-  std::vector<Factor> parameters;    ///< name, study key, unit, low, high
-  io::Overrides fixed;               ///< keys every run sets alike
+  std::vector<Factor> parameters;  ///< name, study key, unit, low, high
+  io::Overrides fixed;             ///< keys every run sets alike
   std::uint64_t seed = 1;
-  double screen_alpha = 0.10;        ///< significance level of the screening tests
-  int max_parameters = 3;            ///< at most this many go past screening
-  int ascent_steps = 4;              ///< steps along the path of steepest descent
-  int verify_runs = 3;               ///< verification runs (different seeds)
-  double timeout_s = 0;              ///< per run
+  double screen_alpha = 0.10;  ///< significance level of the screening tests
+  int max_parameters = 3;      ///< at most this many go past screening
+  int ascent_steps = 4;        ///< steps along the path of steepest descent
+  int verify_runs = 3;         ///< verification runs (different seeds)
+  double timeout_s = 0;        ///< per run
 };
 
 /// Reads a calibration file ([calibrate], [[target]], [[parameter]], [set]); every key checked.
@@ -63,20 +63,20 @@ struct Stage {
 };
 
 struct CalibrationResult {
-  Summary summary;                  ///< converged: verified within uncertainty; not converged: not
+  Summary summary;  ///< converged: verified within uncertainty; not converged: not
   std::vector<Stage> stages;
   std::vector<doe::ScreeningAnalysis> screening;  ///< one per target
-  std::vector<double> centre_response;  ///< each target at the centre of the ranges (mean of the centre runs)
-  std::vector<int> selected;        ///< indices of the parameters past screening
-  std::vector<double> misfit_path;  ///< J at each step of the descent (NaN where a run failed)
+  std::vector<double> centre_response;            ///< each target at the centre of the ranges (mean of the centre runs)
+  std::vector<int> selected;                      ///< indices of the parameters past screening
+  std::vector<double> misfit_path;                ///< J at each step of the descent (NaN where a run failed)
   int best_step = 0;
-  std::vector<double> centre;       ///< actual values, every parameter, after the descent
+  std::vector<double> centre;                 ///< actual values, every parameter, after the descent
   std::vector<doe::RegressionResult> models;  ///< one per target, over the selected parameters
-  std::vector<double> optimum;      ///< actual values, every parameter
-  std::vector<double> predicted;    ///< the models' targets at the optimum
+  std::vector<double> optimum;                ///< actual values, every parameter
+  std::vector<double> predicted;              ///< the models' targets at the optimum
   double desirability = 0;
   std::vector<double> verified_mean, verified_sd;  ///< per target, over the verification runs
-  std::vector<bool> within;         ///< |mean − value| <= uncertainty
+  std::vector<bool> within;                        ///< |mean − value| <= uncertainty
 };
 
 /// Runs the whole calibration; stage folders under `out` (each a sweep folder, so an interrupted

@@ -1,7 +1,8 @@
 #pragma once
-// The seedling-picking finger of seed 001 (§2.2, seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq. (9); seed 001, eq. (10)) against one tray cell: root and tip
-// openings, included angle against the ridge angle, the admissible entry-angle range from the
-// triangle of seed 001, eq. (8), the needle length against the cell depth, and the needle-spacing window.
+// The seedling-picking finger of seed 001 (§2.2, seed 001, eq. (6); seed 001, eq. (7); seed 001, eq. (8); seed 001, eq.
+// (9); seed 001, eq. (10)) against one tray cell: root and tip openings, included angle against the ridge angle, the
+// admissible entry-angle range from the triangle of seed 001, eq. (8), the needle length against the cell depth, and
+// the needle-spacing window.
 //
 // Angle convention. Eq. (8)'s β is measured FROM THE HORIZONTAL: β_min = 90° − θ is a needle
 // parallel to the cell wall. The same needle has a tilt 90° − β from the vertical (towards the
@@ -38,13 +39,13 @@ enum class NeedleLengthForm {
 
 /// The finger, SI (angles in rad).
 struct Finger {
-  double root_opening = 0.028;    ///< d₁, m (seed: 28 mm)
+  double root_opening = 0.028;                  ///< d₁, m (seed: 28 mm)
   double included_angle = 0.17453292519943295;  ///< α between the two needles of a side, rad (seed: 10°)
   double entry_angle = 0.06981317007977318;     ///< β in `convention`, rad (seed: 4°)
   EntryConvention convention = EntryConvention::kVertical;
-  double needle_spacing = 0.008;  ///< d₃, m (seed: 8 mm)
-  double edge_distance = 0.003;   ///< ε, insertion distance from the wall, m (seed: 3 mm)
-  std::optional<double> needle_length;  ///< l, m (the paper gives none)
+  double needle_spacing = 0.008;          ///< d₃, m (seed: 8 mm)
+  double edge_distance = 0.003;           ///< ε, insertion distance from the wall, m (seed: 3 mm)
+  std::optional<double> needle_length;    ///< l, m (the paper gives none)
   std::optional<double> insertion_depth;  ///< h_z, m (default: the cell depth h_k)
 };
 
@@ -56,12 +57,12 @@ struct NeedleOptions {
 /// The triangle ABC of seed 001, eq. (8) (Fig. 9): A the needle's entry point, B the top of the ridge line,
 /// C the point on the wall at depth h_z. Angles in rad, lengths in m.
 struct EntryRange {
-  double theta = 0.0;             ///< ridge angle used
+  double theta = 0.0;  ///< ridge angle used
   double l_AB = 0.0, l_BC = 0.0, l_AC = 0.0;
-  double angle_C = 0.0;           ///< β_max − β_min
-  double lambda = 0.0;            ///< λ, seed 001, eq. (8)
-  double beta_min = 0.0;          ///< 90° − θ (from horizontal)
-  double beta_max = 0.0;          ///< 180° − λ (from horizontal)
+  double angle_C = 0.0;   ///< β_max − β_min
+  double lambda = 0.0;    ///< λ, seed 001, eq. (8)
+  double beta_min = 0.0;  ///< 90° − θ (from horizontal)
+  double beta_max = 0.0;  ///< 180° − λ (from horizontal)
 };
 /// Solves seed 001, eq. (8) by the law of cosines as printed. Preconditions: θ ∈ [0, 90°), ε > 0, h_z > 0.
 EntryRange entry_angle_range(double theta, double eps, double h_z);
@@ -80,15 +81,15 @@ double wall_contact_depth(double theta, double tilt_from_vertical, double eps);
 /// The finger against one cell: every constraint with value, limit, pass and margin.
 struct NeedleFit {
   std::string tray;
-  double theta = 0.0;        ///< ridge angle used, rad
+  double theta = 0.0;           ///< ridge angle used, rad
   double theta_computed = 0.0;  ///< seed 001, eq. (7), rad
   EntryRange range;
-  double beta = 0.0;         ///< the finger's β from the horizontal, rad
-  double tip_opening = 0.0;  ///< d₂, m
-  double alpha_for_tip = 0.0;  ///< smallest α with d₂ < l₂, rad
-  double wall_contact_depth = 0.0;  ///< m (infinite: the needle never meets the wall)
-  double length_limit = 0.0;  ///< seed 001, eq. (9) bound on l, m
-  double d3_lo = 0.0, d3_hi = 0.0;  ///< seed 001, eq. (10) window for every β of the admissible range, m
+  double beta = 0.0;                          ///< the finger's β from the horizontal, rad
+  double tip_opening = 0.0;                   ///< d₂, m
+  double alpha_for_tip = 0.0;                 ///< smallest α with d₂ < l₂, rad
+  double wall_contact_depth = 0.0;            ///< m (infinite: the needle never meets the wall)
+  double length_limit = 0.0;                  ///< seed 001, eq. (9) bound on l, m
+  double d3_lo = 0.0, d3_hi = 0.0;            ///< seed 001, eq. (10) window for every β of the admissible range, m
   double d3_lo_beta = 0.0, d3_hi_beta = 0.0;  ///< seed 001, eq. (10) window at the finger's β, m
   CheckList checks;
 };

@@ -17,8 +17,7 @@ namespace tdk::tray {
 std::vector<Tray> parse_user_trays(io::Section root);
 
 /// A tray by name (user trays first); records a problem at `key` when unknown.
-const Tray* resolve_tray(io::Section s, const std::string& key, const std::string& name,
-                               const std::vector<Tray>& user);
+const Tray* resolve_tray(io::Section s, const std::string& key, const std::string& name, const std::vector<Tray>& user);
 
 /// How a tray becomes a finger spacing.
 enum class PitchRule { kLong, kShort, kLegacyCellTop };

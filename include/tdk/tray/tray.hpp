@@ -13,17 +13,17 @@ struct Tray {
   std::string name;   ///< key, e.g. "cn72", "seed001_128"
   std::string label;  ///< in words, e.g. "72-cell, 540 × 280 mm (China)"
   int cells = 0;
-  int rows = 0;       ///< along the short side
-  int cols = 0;       ///< along the long side
-  double length = 0.0;  ///< footprint, long side, m
-  double width = 0.0;   ///< footprint, short side, m
-  std::optional<double> pitch_long;   ///< measured cell pitch along the long side, m (default length/cols)
-  std::optional<double> pitch_short;  ///< along the short side, m (default width/rows)
-  std::optional<double> cell_top;     ///< l₁, cell top side, m
-  std::optional<double> cell_bottom;  ///< l₂, cell bottom side, m
-  std::optional<double> depth;        ///< h_k, cell depth, m
+  int rows = 0;                          ///< along the short side
+  int cols = 0;                          ///< along the long side
+  double length = 0.0;                   ///< footprint, long side, m
+  double width = 0.0;                    ///< footprint, short side, m
+  std::optional<double> pitch_long;      ///< measured cell pitch along the long side, m (default length/cols)
+  std::optional<double> pitch_short;     ///< along the short side, m (default width/rows)
+  std::optional<double> cell_top;        ///< l₁, cell top side, m
+  std::optional<double> cell_bottom;     ///< l₂, cell bottom side, m
+  std::optional<double> depth;           ///< h_k, cell depth, m
   std::optional<double> ridge_measured;  ///< θ as measured (seed 001 gives 11.2° / 11.9°), rad
-  std::string source;  ///< where the figures come from
+  std::string source;                    ///< where the figures come from
 
   bool has_cell_geometry() const { return cell_top && cell_bottom && depth; }
 };

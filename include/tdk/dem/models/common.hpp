@@ -58,9 +58,9 @@ inline double dashpot(double c, double stiffness, double m_eff) { return c * std
 
 /// What a normal force law returns for one contact at one instant.
 struct NormalForce {
-  double fn = 0.0;         ///< total normal force, elastic + adhesive + damping (N), > 0 repulsive
-  double fn_elastic = 0.0; ///< the non-dissipative part (N); the Coulomb limit uses this or fn
-  double stiffness = 0.0;  ///< tangent normal stiffness dF/d(delta) of the active branch (N/m)
+  double fn = 0.0;              ///< total normal force, elastic + adhesive + damping (N), > 0 repulsive
+  double fn_elastic = 0.0;      ///< the non-dissipative part (N); the Coulomb limit uses this or fn
+  double stiffness = 0.0;       ///< tangent normal stiffness dF/d(delta) of the active branch (N/m)
   double contact_radius = 0.0;  ///< radius of the contact patch a (m), for the tangential law
 };
 

@@ -40,14 +40,14 @@ namespace tdk::dem::models {
 
 /// EEPA parameters for one material pair.
 struct EepaParams {
-  double k1 = 0.0;              ///< virgin loading stiffness (N/m^n), > 0; Hertz: (4/3) E* sqrt(R*)
+  double k1 = 0.0;                ///< virgin loading stiffness (N/m^n), > 0; Hertz: (4/3) E* sqrt(R*)
   double plasticity_ratio = 0.5;  ///< lambda_p = 1 - k1/k2 in [0, 1); PFC default 0.5
-  double n = 1.5;               ///< loading/unloading exponent, >= 1 (1 linear, 3/2 Hertzian)
-  double chi = 1.5;             ///< adhesive branch exponent, > 0
-  double f0 = 0.0;              ///< constant pull-off force (N), paper's sign: < 0 attracts
-  double surface_energy = 0.0;  ///< dgamma (J/m^2), >= 0
-  double r_eff = 0.0;           ///< R* (m), > 0
-  double damping = 0.0;         ///< dashpot coefficient c (common.hpp's damping role): Hertz-Mindlin, linear for n = 1
+  double n = 1.5;                 ///< loading/unloading exponent, >= 1 (1 linear, 3/2 Hertzian)
+  double chi = 1.5;               ///< adhesive branch exponent, > 0
+  double f0 = 0.0;                ///< constant pull-off force (N), paper's sign: < 0 attracts
+  double surface_energy = 0.0;    ///< dgamma (J/m^2), >= 0
+  double r_eff = 0.0;             ///< R* (m), > 0
+  double damping = 0.0;  ///< dashpot coefficient c (common.hpp's damping role): Hertz-Mindlin, linear for n = 1
   double tangential_stiffness_multiplier = 1.0;  ///< kt = multiplier * 8 G* sqrt(R* d)
 
   double k2() const { return k1 / (1.0 - plasticity_ratio); }

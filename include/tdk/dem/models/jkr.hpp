@@ -26,16 +26,14 @@ namespace tdk::dem::models {
 
 /// JKR parameters for one pair.
 struct JkrParams {
-  double e_eff = 0.0;    ///< E* (Pa), > 0
-  double r_eff = 0.0;    ///< R* (m), > 0
+  double e_eff = 0.0;             ///< E* (Pa), > 0
+  double r_eff = 0.0;             ///< R* (m), > 0
   double work_of_adhesion = 0.0;  ///< W (J/m^2), >= 0 (see the convention above)
   double damping = 0.0;           ///< dashpot coefficient c (common.hpp's damping role) on Sn = 2 E* a
 };
 
 /// Pull-off force magnitude (3/2) pi W R* (N) (Johnson et al. 1971).
-inline double jkr_pull_off_force(const JkrParams& p) {
-  return 1.5 * std::numbers::pi * p.work_of_adhesion * p.r_eff;
-}
+inline double jkr_pull_off_force(const JkrParams& p) { return 1.5 * std::numbers::pi * p.work_of_adhesion * p.r_eff; }
 /// Contact radius at zero load, a0 = (9 pi W R*^2 / (2 E*))^(1/3) (m).
 inline double jkr_zero_load_radius(const JkrParams& p) {
   return std::cbrt(9.0 * std::numbers::pi * p.work_of_adhesion * p.r_eff * p.r_eff / (2.0 * p.e_eff));

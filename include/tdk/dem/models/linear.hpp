@@ -11,11 +11,11 @@ namespace tdk::dem::models {
 
 /// Parameters of the linear spring-dashpot law for one material pair.
 struct LinearParams {
-  double kn = 0.0;           ///< normal stiffness (N/m), > 0
-  double kt = 0.0;           ///< tangential stiffness (N/m), >= 0; 2/7 kn matches the normal period of a sphere
-  double damping = 0.0;      ///< dashpot coefficient c (common.hpp): LinearDamping's 2 zeta gives restitution e exactly
+  double kn = 0.0;       ///< normal stiffness (N/m), > 0
+  double kt = 0.0;       ///< tangential stiffness (N/m), >= 0; 2/7 kn matches the normal period of a sphere
+  double damping = 0.0;  ///< dashpot coefficient c (common.hpp): LinearDamping's 2 zeta gives restitution e exactly
   double tangential_damping_fraction = 1.0;  ///< ct / (2 zeta sqrt(kt m*)), >= 0
-  bool allow_tension = false;  ///< false: the dashpot may not pull (fn clamped at 0), as LIGGGHTS/EDEM
+  bool allow_tension = false;                ///< false: the dashpot may not pull (fn clamped at 0), as LIGGGHTS/EDEM
 };
 
 /// Normal damping coefficient cn = c sqrt(kn m*) (N s/m).

@@ -14,9 +14,9 @@ namespace tdk::dem::models {
 
 /// EPSD parameters for one pair.
 struct EpsdParams {
-  double mu_r = 0.0;       ///< rolling resistance coefficient (-), >= 0
-  double eta_r = 0.0;      ///< rolling damping ratio (-), >= 0; Ai et al. use 0.3
-  double f_full = 0.0;     ///< fraction of the dashpot kept at full mobilisation, 0 (Ai: f = 0) or 1
+  double mu_r = 0.0;    ///< rolling resistance coefficient (-), >= 0
+  double eta_r = 0.0;   ///< rolling damping ratio (-), >= 0; Ai et al. use 0.3
+  double f_full = 0.0;  ///< fraction of the dashpot kept at full mobilisation, 0 (Ai: f = 0) or 1
 };
 
 /// Rolling stiffness kr = 2.25 kn mu_r^2 R*^2 (N m/rad); kn (N/m) the normal (tangent) stiffness.
@@ -34,8 +34,8 @@ inline double epsd_inertia(double i1, double m1, double r1, double i2, double m2
 /// Rolling resistance torque on body i (N m) for one step. mk (N m): spring torque history, updated;
 /// omega_r (rad/s): relative rolling angular velocity in the tangent plane; kr (N m/rad); ir (kg m^2);
 /// fn (N) normal force; r_eff (m). Returns spring + dashpot torque.
-inline Eigen::Vector3d epsd_torque(const EpsdParams& p, Eigen::Vector3d& mk, const Eigen::Vector3d& omega_r,
-                                   double dt, double kr, double ir, double fn, double r_eff) {
+inline Eigen::Vector3d epsd_torque(const EpsdParams& p, Eigen::Vector3d& mk, const Eigen::Vector3d& omega_r, double dt,
+                                   double kr, double ir, double fn, double r_eff) {
   mk -= kr * omega_r * dt;
   const double m_max = p.mu_r * r_eff * std::abs(fn);
   const double mag = mk.norm();
