@@ -25,6 +25,7 @@
 #include <BRepCheck_Analyzer.hxx>
 #include <BRepGProp.hxx>
 #include <BRepLib.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
@@ -336,12 +337,13 @@ StepReadBack read_step(const std::filesystem::path& path) {
   b.MakeCompound(c);
   for (int k = 1; k <= rd.NbShapes(); ++k) b.Add(c, rd.Shape(k));
   r.valid = BRepCheck_Analyzer(c).IsValid();
-  // Volumes by BRepGProp's adaptive integration to a relative error of 1e-7: its plain Gauss rule is off
-  // by 10 % on a gear's B-spline sides, and a 1 µm triangulation of them (what was used) cost seconds
-  // and still left 3e-5 on a grooved barrel that the adaptive rule gets to 1e-9.
+  // Volumes from a fine triangulation of the solids (deflection 1 um): BRepGProp's integration over
+  // B-spline side faces, plain Gauss or its adaptive rule, is off by 5-11 % on a gear's sides (seen
+  // against face width x outline area); the triangulated volume is within 1e-4 there.
+  BRepMesh_IncrementalMesh mesh(c, 1e-3, false, 0.2, false);
   for (TopExp_Explorer e(c, TopAbs_SOLID); e.More(); e.Next()) {
     GProp_GProps g;
-    BRepGProp::VolumeProperties(e.Current(), g, 1e-7, Standard_True);
+    BRepGProp::VolumeProperties(e.Current(), g, Standard_True, Standard_False, Standard_True);
     r.solid_volumes.push_back(g.Mass() * 1e-9);  // mm³ -> m³
     r.volume += g.Mass() * 1e-9;
     ++r.solids;
