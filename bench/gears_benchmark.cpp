@@ -39,27 +39,35 @@ void BM_Seed002TeethAndChecks(benchmark::State& s) {
 }
 BENCHMARK(BM_Seed002TeethAndChecks)->Unit(benchmark::kMillisecond);
 
-// The STEP export of the assembly `tdk gear cad` writes (the gears that are solids, carrier, arm).
+// The parts `tdk gear cad` writes (the gears that are solids, carrier, arm) and a folder for them.
+struct Assembly {
+  std::vector<io::Prism> parts;
+  std::filesystem::path dir;
+};
+const Assembly& assembly() {
+  static const Assembly a = [] {
+    const Train& t = train();
+    const auto tt = planetary::train_teeth(t.gears, t.teeth);
+    std::vector<std::string> notes;  // gear 3 crosses itself and is left out, as `tdk gear cad` does
+    Assembly r{planetary::solid_parts(tt, t.design, t.teeth, notes),
+               std::filesystem::temp_directory_path() / "tdk_bench_gears"};
+    std::filesystem::create_directories(r.dir);
+    return r;
+  }();
+  return a;
+}
+
+// The STEP export of the assembly.
 void BM_Seed002StepExport(benchmark::State& s) {
-  const Train& t = train();
-  const auto tt = planetary::train_teeth(t.gears, t.teeth);
-  const auto dir = std::filesystem::temp_directory_path() / "tdk_bench_gears";
-  std::filesystem::create_directories(dir);
-  std::vector<std::string> notes;  // gear 3 crosses itself and is left out, as `tdk gear cad` does
-  const auto parts = planetary::solid_parts(tt, t.design, t.teeth, notes);
-  for (auto _ : s) io::write_step(dir / "train.step", parts);
+  const Assembly& a = assembly();
+  for (auto _ : s) io::write_step(a.dir / "train.step", a.parts);
 }
 BENCHMARK(BM_Seed002StepExport)->Unit(benchmark::kMillisecond);
 
 // The STL of the same assembly (the outlines' polygons extruded, caps by ear clipping).
 void BM_Seed002StlExport(benchmark::State& s) {
-  const Train& t = train();
-  const auto tt = planetary::train_teeth(t.gears, t.teeth);
-  const auto dir = std::filesystem::temp_directory_path() / "tdk_bench_gears";
-  std::filesystem::create_directories(dir);
-  std::vector<std::string> notes;  // gear 3 crosses itself and is left out, as `tdk gear cad` does
-  const auto parts = planetary::solid_parts(tt, t.design, t.teeth, notes);
-  for (auto _ : s) io::write_stl(dir / "train.stl", parts);
+  const Assembly& a = assembly();
+  for (auto _ : s) io::write_stl(a.dir / "train.stl", a.parts);
 }
 BENCHMARK(BM_Seed002StlExport)->Unit(benchmark::kMillisecond);
 
