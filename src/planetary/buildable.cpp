@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -40,6 +41,47 @@ TrainDesign geometry_of(const std::vector<double>& x, const BuildableOptions& o)
   d.clamp_offset = x[6];
   d.direction = o.direction;
   return d;
+}
+
+// The largest and smallest curvature (1/m) of the four pitch curves, each a polar curve R(θ) in its
+// own gear's angle θ (Litvin et al. 2009, the chapter on centrodes: κ = (R² + 2R_θ² − R R_θθ) /
+// (R² + R_θ²)^(3/2), > 0 convex). On the carrier-angle grid, g = e^s with s the harmonic series
+// (dg = s′, d2g = s″ exact), I = mean/g, i12 = ks √I, i34 = √I / ks (seed 002, eq. (10)): both
+// stages' ratios have (log i)′ = −s′/2. A driver's radius is a/(1 + i), its driven's a·i/(1 + i);
+// d/dθ = c d/dα with c = 1 (sun 1), i12 (gear 2 and gear 3, one shaft), I (planet 4).
+void curvature_on_grid(const std::vector<double>& g, const std::vector<double>& dg, const std::vector<double>& d2g,
+                       double mean, double ks, double a12, double a34, double& kmax, double& kmin) {
+  kmax = -std::numeric_limits<double>::infinity();
+  kmin = std::numeric_limits<double>::infinity();
+  auto kappa = [](double r, double r1, double r2) {
+    return (r * r + 2.0 * r1 * r1 - r * r2) / std::pow(r * r + r1 * r1, 1.5);
+  };
+  for (std::size_t j = 0; j < g.size(); ++j) {
+    const double I = mean / g[j], dI = -I * dg[j];       // (log I)′ = −s′
+    const double u1 = -0.5 * dg[j], u2 = -0.5 * d2g[j];  // (log i)′, (log i)″ of both stages
+    const double i12 = ks * std::sqrt(I), i34 = std::sqrt(I) / ks;
+    // One stage at centre distance a: driver R, R′, R″ in α (the driven's are a − R, −R′, −R″).
+    auto stage = [&](double i, double a, double* rd) {
+      const double di = i * u1, d2i = i * (u2 + u1 * u1), q = 1.0 + i;
+      rd[0] = a / q;
+      rd[1] = -a * di / (q * q);
+      rd[2] = -a * (d2i * q - 2.0 * di * di) / (q * q * q);
+    };
+    double s1[3], s2[3];
+    stage(i12, a12, s1);
+    stage(i34, a34, s2);
+    // Radius R(α) on a gear whose own angle has d/dθ = c d/dα: R_θ = c R′, R_θθ = c (c′ R′ + c R″).
+    auto on = [&](double r, double r1, double r2, double c, double dc) {
+      const double k = kappa(r, c * r1, c * (dc * r1 + c * r2));
+      kmax = std::max(kmax, k);
+      kmin = std::min(kmin, k);
+    };
+    const double di12 = i12 * u1;
+    on(s1[0], s1[1], s1[2], 1.0, 0.0);           // sun 1 (driver, angle α relative to the carrier)
+    on(a12 - s1[0], -s1[1], -s1[2], i12, di12);  // gear 2
+    on(s2[0], s2[1], s2[2], i12, di12);          // gear 3, on gear 2's shaft
+    on(a34 - s2[0], -s2[1], -s2[2], I, dI);      // planet 4
+  }
 }
 
 struct Evaluator {
@@ -117,13 +159,14 @@ struct Evaluator {
   struct Detail {
     std::vector<int> assign;
     double obj = 0, pos = 0, ang = 0, penalty = 0, req = 0, rmin = 0, rmax = 0, slope = 0, gearbox = 0, lowest = 0;
+    double kmax = 0, kmin = 0;  // curvature × min_curvature_radius, largest and smallest over the four curves
     Metrics metrics;
   };
 
   // Scratch of one evaluation, one per thread: sized on first use, reused afterwards, so the hot
   // loop allocates nothing (DE calls this hundreds of thousands of times).
   struct Work {
-    std::vector<double> g, dg, ip, psi, px, py, ph, f, fn, fs, fsn;
+    std::vector<double> g, dg, d2g, ip, psi, px, py, ph, f, fn, fs, fsn;
     std::vector<int> arg, assign;
   };
   static Work& work() {
@@ -139,6 +182,8 @@ struct Evaluator {
     Work& w = work();
     w.g.resize(um);
     w.dg.resize(um);
+    const bool curv = o.min_curvature_radius > 0.0;
+    if (curv) w.d2g.resize(um);
     w.ip.resize(um);
     w.psi.resize(um + 1);
     w.px.resize(um);
@@ -153,16 +198,18 @@ struct Evaluator {
     // 1. log ψ′ = g − log mean(e^g): closure by construction.
     double mean = 0.0;
     for (std::size_t j = 0; j < um; ++j) {
-      double s = 0.0, ds = 0.0;
+      double s = 0.0, ds = 0.0, d2s = 0.0;
       for (int h = 0; h < k; ++h) {
         const double a = x[static_cast<std::size_t>(kGeom + 2 * h)], b = x[static_cast<std::size_t>(kGeom + 2 * h + 1)];
         const double c = cosk[j * static_cast<std::size_t>(k) + static_cast<std::size_t>(h)];
         const double sn = sink[j * static_cast<std::size_t>(k) + static_cast<std::size_t>(h)];
         s += a * c + b * sn;
         ds += (h + 1) * (b * c - a * sn);
+        if (curv) d2s -= (h + 1) * (h + 1) * (a * c + b * sn);
       }
       g[j] = std::exp(s);
       dg[j] = ds;
+      if (curv) w.d2g[j] = d2s;
       mean += g[j];
     }
     mean /= static_cast<double>(m);
@@ -190,6 +237,15 @@ struct Evaluator {
       r4max = std::max(r4max, a34 * i34 / (1.0 + i34));  // seed 002, eq. (12) for the planet
     }
     const double smax = std::atan(tmax);
+    // Convex pitch curves of radius of curvature ≥ ρ_lim (a rack cutter's limit), from the harmonics'
+    // exact derivatives: curvature_on_grid below.
+    double kmax = 0.0, kmin = 0.0, v_curv = 0.0;
+    if (curv) {
+      curvature_on_grid(g, dg, w.d2g, mean, ks, o.a12, a34, kmax, kmin);
+      kmax *= o.min_curvature_radius;
+      kmin *= o.min_curvature_radius;
+      v_curv = std::max(0.0, kmax - 1.0 + 0.01 * margin_) + std::max(0.0, 1e-3 * margin_ - kmin);
+    }
     v_ratio = std::max(0.0, std::log(rmax / o.ratio_max) + 0.01 * margin_) +
               std::max(0.0, std::log(o.ratio_min / rmin) + 0.01 * margin_);
     v_slope = std::max(0.0, smax - o.max_slope + 0.0035 * margin_);
@@ -277,7 +333,7 @@ struct Evaluator {
     for (std::size_t j = 1; j < um; ++j)
       if (f[j] < f[last] || (f[j] == f[last] && fs[j] < fs[last])) last = j;
     const double minimax = std::sqrt(f[last]);
-    const double penalty = 0.1 * v_ratio + 0.1 * v_slope + v_gear + v_depth;
+    const double penalty = 0.1 * v_ratio + 0.1 * v_slope + v_gear + v_depth + 0.1 * v_curv;
     double v_req = 0.0;
     Metrics met;
     if (need_assign) {
@@ -325,6 +381,8 @@ struct Evaluator {
       det->rmin = rmin;
       det->rmax = rmax;
       det->slope = smax;
+      det->kmax = kmax;
+      det->kmin = kmin;
       det->gearbox = gearbox;
       det->lowest = ymin;
     }
@@ -382,6 +440,8 @@ BuildableResult result_of(const std::vector<Pose>& q, const std::vector<double>&
   r.ratio_min = det.rmin;
   r.ratio_max = det.rmax;
   r.max_slope = det.slope;
+  r.curvature_ratio_max = det.kmax;
+  r.curvature_ratio_min = det.kmin;
   r.gearbox_radius = det.gearbox;
   r.lowest_path = det.lowest;
   return r;
@@ -470,6 +530,9 @@ std::vector<Problem> validate(const BuildableOptions& o) {
   using units::to_deg;
   using units::to_mm;
   std::vector<Problem> p;
+  if (!(std::isfinite(o.min_curvature_radius) && o.min_curvature_radius >= 0.0))
+    add(p, "buildable.rack_cuttable",
+        fmt::format("the radius-of-curvature limit {} mm must be finite and ≥ 0", to_mm(o.min_curvature_radius)));
   if (o.harmonics < 1 || o.harmonics > 12)
     add(p, "buildable.harmonics", fmt::format("harmonics = {} must be in [1, 12]", o.harmonics));
   if (o.samples < 36) add(p, "buildable.samples", fmt::format("samples = {} must be at least 36", o.samples));

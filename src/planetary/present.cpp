@@ -114,6 +114,13 @@ std::string search_text(const StudySpec& s, const SynthesisRun& r) {
       to_deg(b.max_angle_error), to_mm(b.design.A.x()), to_mm(b.design.A.y()), to_mm(b.design.L1), to_mm(b.design.L2),
       b.ratio_min, b.ratio_max, to_deg(b.max_slope), to_mm(b.gearbox_radius), b.evaluations);
   t += "  hardest poses: " + hardest_poses(b, s.build.angle_weight) + "\n";
+  if (s.build.min_curvature_radius > 0.0)
+    t += fmt::format("  rack-cuttable pitch curves (convex, radius of curvature ≥ {:.2f} mm): {}; smallest radius {}\n",
+                     to_mm(s.build.min_curvature_radius),
+                     b.curvature_ratio_max <= 1.0 && b.curvature_ratio_min > 0.0 ? "met" : "NOT met",
+                     b.curvature_ratio_min <= 0.0
+                         ? std::string("— a concave part")
+                         : fmt::format("{:.2f} mm", to_mm(s.build.min_curvature_radius / b.curvature_ratio_max)));
   if (const std::string e = enforced_names(s.build.requirements); !e.empty())
     t += "  requirements enforced in the search (margin 0.25° / 0.3 mm): " + e + "\n";
   if (r.unconstrained)

@@ -248,6 +248,13 @@ StudySpec read_keys(io::Study& st, const StudyInputs& in) {
   read_tolerance(root.section("tolerance"), s.tolerance);
   io::Section teeth = root.section("teeth");
   s.teeth = parse_teeth(teeth, s.gears.module, s.gears.pressure_angle, s.tolerance.backlash);
+  // The tooth checks as constraints of the search: a rack cuts teeth without undercut on a convex
+  // pitch curve whose radius of curvature is at least m·h_a*/sin²α (z_min = 2 h_a*/sin²α on a circle,
+  // Litvin et al. 2009, the chapter on undercutting), and cannot generate a concave part.
+  if (root.section("buildable").boolean("rack_cuttable", false)) {
+    const double sa = std::sin(s.gears.pressure_angle);
+    s.build.min_curvature_radius = s.gears.module * s.teeth.cut.tooth.addendum / (sa * sa);
+  }
   if (root.has("design")) {
     io::Section d = root.section("design");
     read_design(d, s);

@@ -196,6 +196,11 @@ nlohmann::json to_json(const StudySpec& s, const SynthesisRun& r) {
   j["gearbox_radius_mm"] = to_mm(b.gearbox_radius);
   j["ratio_range"] = {b.ratio_min, b.ratio_max};
   j["max_pitch_slope_deg"] = to_deg(b.max_slope);
+  if (s.build.min_curvature_radius > 0.0)
+    j["rack_cuttable"] = {{"min_radius_of_curvature_limit_mm", to_mm(s.build.min_curvature_radius)},
+                          {"largest_curvature_times_limit", b.curvature_ratio_max},
+                          {"smallest_curvature_times_limit", b.curvature_ratio_min},
+                          {"met", b.curvature_ratio_max <= 1.0 && b.curvature_ratio_min > 0.0}};
   j["search"] = {{"evaluations", b.evaluations}, {"message", b.summary.message}, {"seed", r.seed}};
   j["hardest_poses"] = hardest_poses(b, s.build.angle_weight);
   j["requirements_enforced"] = nlohmann::json::array();

@@ -25,11 +25,14 @@ struct BuildableOptions {
   int final_samples = 3600;  ///< samples of the reported design
   double ratio_min = 0.4;    ///< lower bound of I
   double ratio_max = 2.5;    ///< upper bound of I
-  double max_slope = 0.5235987755982988;              ///< |ν| bound on all four pitch curves, rad (30°)
-  double max_gearbox_radius = 0.150;                  ///< L1 + max planet pitch radius + allowance < this, m
-  double gearbox_allowance = 0.0;                     ///< addendum + wall added to the planet's pitch radius, m
-  double max_below_lowest = 0.005;                    ///< path may dip this far below the lowest pose, m
-  double angle_weight = 1e-3 / 0.017453292519943295;  ///< m per rad in the error (1 mm per degree)
+  double max_slope = 0.5235987755982988;  ///< |ν| bound on all four pitch curves, rad (30°)
+  double max_gearbox_radius = 0.150;      ///< L1 + max planet pitch radius + allowance < this, m
+  double gearbox_allowance = 0.0;         ///< addendum + wall added to the planet's pitch radius, m
+  double max_below_lowest = 0.005;        ///< path may dip this far below the lowest pose, m
+  /// > 0: every pitch curve convex with its radius of curvature at least this, m (a rack cutter's
+  /// limit m·h_a*/sin²α: `buildable.rack_cuttable`); 0: the curvature is free.
+  double min_curvature_radius = 0.0;
+  double angle_weight = 1e-3 / 0.017453292519943295;              ///< m per rad in the error (1 mm per degree)
   double position_cap = std::numeric_limits<double>::infinity();  ///< max position error allowed, m
   double angle_cap = std::numeric_limits<double>::infinity();     ///< max angle error allowed, rad
   double a12 = kSeedA12;                                          ///< first-stage centre distance, m
@@ -75,8 +78,11 @@ struct BuildableResult {
   Metrics search_metrics;                   ///< the path metrics as the search sees them (ratio kinematics)
   double ratio_min = 0.0, ratio_max = 0.0;  ///< of the design's I
   double max_slope = 0.0;                   ///< largest |ν| over the four curves, rad
-  double gearbox_radius = 0.0;              ///< m
-  double lowest_path = 0.0;                 ///< min y of the path, m
+  /// Largest curvature over the four pitch curves times min_curvature_radius (≤ 1 meets the bound),
+  /// and the smallest (< 0: a concave part); both 0 when the curvature is free.
+  double curvature_ratio_max = 0.0, curvature_ratio_min = 0.0;
+  double gearbox_radius = 0.0;  ///< m
+  double lowest_path = 0.0;     ///< min y of the path, m
   long evaluations = 0;
   Summary summary;
 };
