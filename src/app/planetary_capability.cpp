@@ -50,6 +50,9 @@ std::vector<Flag> common_flags() {
       switch_flag("requirements.enforce",
                   "make every requirement of the planting-mechanism paper (§1.2.1) a constraint of the buildable "
                   "search"),
+      switch_flag("buildable.rack_cuttable",
+                  "constrain the search to gears a rack can cut: convex pitch curves, radius of curvature at "
+                  "least m*h_a/sin^2(pressure angle)"),
       key_flag("gears.split",
                "ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the "
                "paper's k_s = 1, does not close)")};
