@@ -10,7 +10,7 @@ from ._spec import Spec
 
 _Study = str | os.PathLike[str] | Mapping[str, Any] | Spec | None
 
-def synth(spec: _Study = None, *, set: Mapping[str, Any] | None = None, out: str | os.PathLike[str] | None = None, seed: int = 1, threads: int = 1, method: Any = ..., poses: Any = ..., harmonics: Any = ..., ratio_min: Any = ..., ratio_max: Any = ..., position_cap_mm: Any = ..., angle_cap_deg: Any = ..., angle_weight_mm_per_deg: Any = ..., starts: Any = ..., generations: Any = ..., enforce: Any = ..., split: Any = ...) -> Result:
+def synth(spec: _Study = None, *, set: Mapping[str, Any] | None = None, out: str | os.PathLike[str] | None = None, seed: int = 1, threads: int = 1, method: Any = ..., poses: Any = ..., harmonics: Any = ..., ratio_min: Any = ..., ratio_max: Any = ..., position_cap_mm: Any = ..., angle_cap_deg: Any = ..., angle_weight_mm_per_deg: Any = ..., starts: Any = ..., generations: Any = ..., enforce: Any = ..., rack_cuttable: Any = ..., split: Any = ...) -> Result:
     """Synthesise the mechanism from key poses: --method paper (eq. (1)-(9), defects, audit) or buildable (default: a closed, smooth, checked gear train).
     
     `tdk planetary synth`; a flag is a keyword argument of the same name.
@@ -25,9 +25,10 @@ def synth(spec: _Study = None, *, set: Mapping[str, Any] | None = None, out: str
     starts: independent DE starts of the buildable search (study key buildable.starts)
     generations: DE generations per start (study key buildable.generations)
     enforce: make every requirement of the planting-mechanism paper (§1.2.1) a constraint of the buildable search (study key requirements.enforce)
+    rack_cuttable: constrain the search to gears a rack can cut: convex pitch curves, radius of curvature at least m*h_a/sin^2(pressure angle) (study key buildable.rack_cuttable)
     split: ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the paper's k_s = 1, does not close) (study key gears.split)"""
 
-def simulate(spec: _Study = None, *, set: Mapping[str, Any] | None = None, out: str | os.PathLike[str] | None = None, seed: int = 1, threads: int = 1, poses: Any = ..., harmonics: Any = ..., ratio_min: Any = ..., ratio_max: Any = ..., position_cap_mm: Any = ..., angle_cap_deg: Any = ..., angle_weight_mm_per_deg: Any = ..., starts: Any = ..., generations: Any = ..., enforce: Any = ..., split: Any = ...) -> Result:
+def simulate(spec: _Study = None, *, set: Mapping[str, Any] | None = None, out: str | os.PathLike[str] | None = None, seed: int = 1, threads: int = 1, poses: Any = ..., harmonics: Any = ..., ratio_min: Any = ..., ratio_max: Any = ..., position_cap_mm: Any = ..., angle_cap_deg: Any = ..., angle_weight_mm_per_deg: Any = ..., starts: Any = ..., generations: Any = ..., enforce: Any = ..., rack_cuttable: Any = ..., split: Any = ...) -> Result:
     """Simulate a design ([design] section, e.g. the design.toml synth writes) through its gears: trajectories, Table 4 metrics, requirements, tolerance Monte Carlo, CSV/DXF/XYZ.
     
     `tdk planetary simulate`; a flag is a keyword argument of the same name.
@@ -41,4 +42,5 @@ def simulate(spec: _Study = None, *, set: Mapping[str, Any] | None = None, out: 
     starts: independent DE starts of the buildable search (study key buildable.starts)
     generations: DE generations per start (study key buildable.generations)
     enforce: make every requirement of the planting-mechanism paper (§1.2.1) a constraint of the buildable search (study key requirements.enforce)
+    rack_cuttable: constrain the search to gears a rack can cut: convex pitch curves, radius of curvature at least m*h_a/sin^2(pressure angle) (study key buildable.rack_cuttable)
     split: ratio split of eq. (10): closing (k_s = mean(I^-1/2), default) | legacy_ks1 (the paper's k_s = 1, does not close) (study key gears.split)"""
