@@ -68,7 +68,10 @@ inline void read_all(io::Section s, int depth) {
     s.choice(k, {"a", "b"}, "a");
     if (depth < io::Study::kMaxDepth + 2) {
       read_all(s.section(k), depth + 1);
-      for (io::Section e : s.sections(k)) read_all(e, depth + 1);
+      // sections() accepts a single table as an array of one: that table was read just above, and
+      // reading it again at every level would visit 2^depth tables (the set harness ran out of memory).
+      for (io::Section e : s.sections(k))
+        if (e.path() != s.key_path(k)) read_all(e, depth + 1);
     }
   }
 }
