@@ -17,7 +17,7 @@ option(TDK_FUZZ "Build the libFuzzer program tests/fuzz (clang only; ASan + UBSa
 include(cmake/TdkWarnings.cmake)
 
 # A compiler cache where one is installed (`./dev deps` installs ccache). No object holds the path of
-# its clone (the tests find the tree at run time), so clones and worktrees share hits when ccache's
+# its clone (the tests find the tree at run time), so two clones of one commit share hits when ccache's
 # base_dir covers them (.ci/run sets CCACHE_BASEDIR to its clone); a cold cache builds the same objects.
 option(TDK_CCACHE "Use ccache as the compiler launcher when it is installed" ON)
 if(TDK_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
